@@ -1,0 +1,18 @@
+// The subcommands of the `foothold` tool. Each is defined in
+// commands/<name>_command.cpp and adds itself to the top-level app; the
+// commands stay thin: parse options, call the libraries, write results.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace foothold::cli {
+
+void addTerrainCommand(CLI::App& app);
+void addScanCommand(CLI::App& app);
+void addFeaturesCommand(CLI::App& app);
+void addLearnCommand(CLI::App& app);
+void addPredictCommand(CLI::App& app);
+void addScoreCommand(CLI::App& app);
+void addWalkCommand(CLI::App& app);
+
+}  // namespace foothold::cli

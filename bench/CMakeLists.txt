@@ -1,0 +1,13 @@
+# One Google Benchmark program per file: bench/<name>_bench.cpp builds
+# foothold_<name>_bench. Run them all with scripts/bench.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(foothold_${name} ${source})
+  foreach(module core grid terrain mapping features learning selection robot control sim experiments)
+    if(TARGET foothold_${module})
+      target_link_libraries(foothold_${name} PRIVATE foothold::${module})
+    endif()
+  endforeach()
+  target_link_libraries(foothold_${name} PRIVATE benchmark::benchmark foothold_compile_options)
+endforeach()

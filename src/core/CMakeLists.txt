@@ -1,0 +1,3 @@
+foothold_add_module(core
+  SOURCES atomic_file.cpp
+  DEPENDS Eigen3::Eigen)

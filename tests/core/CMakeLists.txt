@@ -1,0 +1,3 @@
+foothold_add_test(core
+  SOURCES atomic_file_test.cpp
+  DEPENDS foothold::core)

@@ -1,0 +1,3 @@
+foothold_add_test(grid
+  SOURCES grid_test.cpp map_io_test.cpp
+  DEPENDS foothold::grid)
