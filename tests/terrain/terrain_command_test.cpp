@@ -1,0 +1,146 @@
+// End-to-end tests of `foothold terrain`: the built tool is run as a user
+// would run it, and its files are read back with the grid module.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <string>
+
+#include "foothold/grid/map_io.hpp"
+#include "foothold/terrain/terrain_generator.hpp"
+
+namespace foothold {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+RunResult runCli(const std::string& arguments) {
+  const std::string command = std::string(FOOTHOLD_CLI_PATH) + " " + arguments + " 2>&1";
+  RunResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+    result.output += buffer.data();
+  }
+  const int status = pclose(pipe);
+  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  return result;
+}
+
+class TerrainCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("foothold_terrain_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(TerrainCommand, WritesACsvMapWithSidecarEqualToTheLibrarysGrid) {
+  const fs::path out = dir_ / "hill.csv";
+  const RunResult run = runCli(
+      "terrain --kind hill --height 0.03 --yaw-deg 45 --size-m 0.3,0.2 "
+      "--origin 1,2 --out " +
+      out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("41 x 61"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("resolution 0.005 m"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("max 0.0300 m"), std::string::npos) << run.output;
+  ASSERT_TRUE(fs::exists(out));
+  ASSERT_TRUE(fs::exists(sidecarPath(out)));
+
+  const HeightGrid loaded = loadHeightGrid(out);
+  TerrainRequest request;
+  request.kind = TerrainKind::kHill;
+  request.height = 0.03;
+  request.yaw = std::numbers::pi / 4;
+  request.size = Eigen::Vector2d(0.3, 0.2);
+  request.origin = Eigen::Vector2d(1.0, 2.0);
+  const HeightGrid expected = generateTerrain(request);
+  ASSERT_TRUE(loaded.geometry().sameAs(expected.geometry()));
+  for (std::size_t k = 0; k < expected.values().size(); ++k) {
+    ASSERT_NEAR(loaded.values()[k], expected.values()[k], 1e-12);
+  }
+}
+
+TEST_F(TerrainCommand, WritesAPngMapThatLoadsBackWithinQuantisation) {
+  const fs::path out = dir_ / "rough.png";
+  const RunResult run =
+      runCli("terrain --kind rough --seed 5 --size-m 0.5,0.4 --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("seed 5"), std::string::npos) << run.output;
+  ASSERT_TRUE(fs::exists(sidecarPath(out)));
+  const HeightGrid loaded = loadHeightGrid(out);
+  TerrainRequest request;
+  request.kind = TerrainKind::kRough;
+  request.seed = 5;
+  request.size = Eigen::Vector2d(0.5, 0.4);
+  const HeightGrid expected = generateTerrain(request);
+  ASSERT_TRUE(loaded.geometry().sameAs(expected.geometry()));
+  const double step = 0.03 / 65534.0;  // amplitude over the PNG's levels
+  for (std::size_t k = 0; k < expected.values().size(); ++k) {
+    ASSERT_NEAR(loaded.values()[k], expected.values()[k], step) << k;
+  }
+}
+
+TEST_F(TerrainCommand, RockyDefaultsGiveTheMockUp) {
+  const fs::path out = dir_ / "rocky.csv";
+  const RunResult run = runCli("terrain --kind rocky --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("301 x 301"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("max 0.1500 m"), std::string::npos) << run.output;
+}
+
+TEST_F(TerrainCommand, BadArgumentsExitTwoWithAMessage) {
+  const std::string out = (dir_ / "x.csv").string();
+  struct Case {
+    std::string arguments;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"--kind cliff --out " + out, "unknown terrain kind 'cliff'"},
+      {"--kind hill --resolution -0.005 --out " + out, "resolution"},
+      {"--kind hill --height 0.05 --out " + out, "height"},
+      {"--kind step-edge --height -0.01 --out " + out, "height"},
+      {"--kind rocky --height 0.1 --out " + out, "height"},
+      {"--kind hill --size-m 0.5 --out " + out, "--size-m"},
+      {"--kind hill --out " + (dir_ / "x.txt").string(), ".csv or .png"},
+      {"--kind hill --out " + (dir_ / "missing" / "x.csv").string(), "does not exist"},
+      {"--kind hill", "--out"},
+  };
+  for (const Case& c : cases) {
+    const RunResult run = runCli("terrain " + c.arguments);
+    EXPECT_EQ(run.exit_code, 2) << c.arguments << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.message), std::string::npos) << c.arguments << "\n" << run.output;
+  }
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written on bad input";
+  const RunResult unknown = runCli("terrain --kind cliff --out " + out);
+  EXPECT_NE(unknown.output.find("step-edge"), std::string::npos) << "lists the valid kinds";
+}
+
+TEST_F(TerrainCommand, HelpStatesUnitsAndDefaults) {
+  const RunResult run = runCli("terrain --help");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* text :
+       {"--kind", "--height", "[m]", "--yaw-deg", "[deg]", "--seed", "--size-m", "--resolution",
+        "default 0.005", "--origin", "--out", "rocky", "stairs"}) {
+    EXPECT_NE(run.output.find(text), std::string::npos) << text << "\n" << run.output;
+  }
+}
+
+}  // namespace
+}  // namespace foothold
