@@ -1,0 +1,174 @@
+// `foothold features`: the terrain coefficients K1..K4 of every cell of a
+// height map for one foot motion and nominal foothold, as a CSV table, plus a
+// short summary on stdout. See docs/features.md.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "foothold/core/atomic_file.hpp"
+#include "foothold/core/error.hpp"
+#include "foothold/features/terrain_coefficients.hpp"
+#include "foothold/grid/map_io.hpp"
+
+namespace foothold::cli {
+namespace {
+
+struct FeaturesOptions {
+  std::string map;
+  double resolution = 0.0;
+  std::string origin;
+  std::string foot_dir;
+  std::string nominal;
+  std::string out;
+  CLI::Option* resolution_option = nullptr;
+  CLI::Option* origin_option = nullptr;
+};
+
+/// Shortest text that reads back to the same double; `nan` for NaN.
+void appendNumber(std::string& line, double value) {
+  if (std::isnan(value)) {
+    line += "nan";
+    return;
+  }
+  std::array<char, 32> buffer;
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  line.append(buffer.data(), result.ptr);
+}
+
+void appendInteger(std::string& line, int value) {
+  std::array<char, 16> buffer;
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  line.append(buffer.data(), result.ptr);
+}
+
+/// Smallest and largest defined (non-NaN) value seen.
+struct Range {
+  double low = std::numeric_limits<double>::infinity();
+  double high = -std::numeric_limits<double>::infinity();
+  std::size_t defined = 0;
+  void add(double v) {
+    if (std::isnan(v)) return;
+    low = std::min(low, v);
+    high = std::max(high, v);
+    ++defined;
+  }
+  [[nodiscard]] std::string text(int decimals) const {
+    if (defined == 0) return "none defined";
+    return fmt::format("min {:.{}f}, max {:.{}f}", low, decimals, high, decimals);
+  }
+};
+
+void runFeatures(const FeaturesOptions& o) {
+  MapLoadOptions load;
+  if (o.resolution_option->count() > 0) {
+    if (!std::isfinite(o.resolution) || o.resolution <= 0.0) {
+      throw InputError("--resolution: must be a positive number of metres, got " +
+                       fmt::format("{}", o.resolution));
+    }
+    load.resolution = o.resolution;
+  }
+  if (o.origin_option->count() > 0) load.origin = parseVector2(o.origin, "--origin");
+  const Eigen::Vector3d foot_direction = parseVector3(o.foot_dir, "--foot-dir");
+  if (foot_direction.isZero(0.0)) {
+    throw InputError("--foot-dir: the foot motion must be a non-zero vector, got '" + o.foot_dir +
+                     "'");
+  }
+  const Eigen::Vector2d nominal = parseVector2(o.nominal, "--nominal");
+
+  const HeightGrid map = loadHeightGrid(o.map, load);
+  CoefficientMaps k;
+  computeMapCoefficients(map, foot_direction, nominal, k);
+
+  const GridGeometry& g = map.geometry();
+  std::array<Range, 4> ranges;
+  std::size_t all_defined = 0;
+  writeFileAtomically(o.out, [&](std::ostream& os) {
+    std::string text = "i,j,x,y,z,K1,K2,K3,K4\n";
+    constexpr std::size_t kFlushBytes = 1 << 20;
+    for (int i = 0; i < g.rows; ++i) {
+      for (int j = 0; j < g.cols; ++j) {
+        const Eigen::Vector2d centre = cellCentre(g, {i, j});
+        const std::array<double, 4> values = {k.k1(i, j), k.k2(i, j), k.k3(i, j), k.k4(i, j)};
+        appendInteger(text, i);
+        text += ',';
+        appendInteger(text, j);
+        for (double v : {centre.x(), centre.y(), map(i, j)}) {
+          text += ',';
+          appendNumber(text, v);
+        }
+        bool defined = true;
+        for (std::size_t n = 0; n < values.size(); ++n) {
+          text += ',';
+          appendNumber(text, values[n]);
+          ranges[n].add(values[n]);
+          defined = defined && !std::isnan(values[n]);
+        }
+        text += '\n';
+        if (defined) ++all_defined;
+        if (text.size() > kFlushBytes) {
+          os << text;
+          text.clear();
+        }
+      }
+    }
+    os << text;
+  });
+
+  std::cout << fmt::format(
+      "features: {} x {} cells (rows x cols, {} in all), {} with K1..K4 all defined\n"
+      "  foot direction ({}, {}, {}), nominal foothold ({}, {}) m\n"
+      "  K1 [m]:   {}\n"
+      "  K2 [m]:   {}\n"
+      "  K3 [rad]: {}\n"
+      "  K4 [m]:   {}\n"
+      "-> {}\n",
+      g.rows, g.cols, g.cellCount(), all_defined, foot_direction.x(), foot_direction.y(),
+      foot_direction.z(), nominal.x(), nominal.y(), ranges[0].text(6), ranges[1].text(6),
+      ranges[2].text(4), ranges[3].text(4), o.out);
+}
+
+}  // namespace
+
+void addFeaturesCommand(CLI::App& app) {
+  auto options = std::make_shared<FeaturesOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "features",
+      "Compute the terrain coefficients K1..K4 of every cell of a height map (DESIGN.md §4) "
+      "and write them as a CSV table i,j,x,y,z,K1,K2,K3,K4 (nan where undefined). "
+      "See docs/features.md.");
+  sub->add_option("--map", options->map, "Height map, .csv or .png (with YAML sidecar).")
+      ->required()
+      ->check(CLI::ExistingFile);
+  options->resolution_option =
+      sub->add_option("--resolution", options->resolution,
+                      "Cell side [m]; overrides the sidecar (default: sidecar, else 0.005).");
+  options->origin_option = sub->add_option(
+      "--origin", options->origin,
+      "Centre x,y of cell (0,0) [m]; overrides the sidecar (default: sidecar, else 0,0).");
+  sub->add_option("--foot-dir", options->foot_dir,
+                  "Foot motion at touch-down fx,fy,fz in the map frame (any non-zero length; "
+                  "e.g. 0,0,-1 straight down). Required.")
+      ->required();
+  sub->add_option("--nominal", options->nominal,
+                  "Nominal foothold x,y [m] for K4 (distance from each cell centre). Required.")
+      ->required();
+  sub->add_option("--out", options->out,
+                  "Output CSV file, written atomically (header i,j,x,y,z,K1,K2,K3,K4; x, y, z, "
+                  "K1, K2, K4 in m, K3 in rad).")
+      ->required();
+  sub->callback([options] { runFeatures(*options); });
+}
+
+}  // namespace foothold::cli

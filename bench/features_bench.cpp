@@ -1,0 +1,88 @@
+// Speed of the terrain coefficients K1..K4 (issue targets on one core: one
+// 15 × 15 window under 2 µs; a whole 400 × 400 map at ≥ 50 M cells/s).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+
+#include "foothold/features/terrain_coefficients.hpp"
+
+namespace {
+
+constexpr unsigned kSeed = 11;
+
+// Rough terrain at the default 5 mm cells: gentle undulation plus
+// centimetre-scale noise, so the neighbourhoods are not degenerate.
+foothold::HeightGrid roughMap(int rows, int cols) {
+  foothold::GridGeometry g;
+  g.rows = rows;
+  g.cols = cols;
+  g.resolution = 0.005;
+  g.origin = {-1.0, -1.0};
+  foothold::HeightGrid map(g);
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> noise(-0.01, 0.01);
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < cols; ++j) {
+      map(i, j) = 0.03 * std::sin(0.05 * i) * std::cos(0.07 * j) + noise(rng);
+    }
+  }
+  return map;
+}
+
+const Eigen::Vector3d kInclined{0.3, 0.2, -1.0};
+const Eigen::Vector3d kVertical{0.0, 0.0, -1.0};
+
+void BM_Window15(benchmark::State& state, const Eigen::Vector3d& foot_direction) {
+  const foothold::HeightGrid map = roughMap(400, 400);
+  foothold::FeatureWindow window;
+  window.resize(15);
+  // Walk the nominal foothold over the map so the window does not sit in cache
+  // lines the previous iteration left hot in the same place.
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> coordinate(-0.9, 0.9);
+  std::vector<Eigen::Vector2d> nominals(256);
+  for (auto& n : nominals)
+    n = {coordinate(rng), coordinate(rng)};
+  std::size_t next = 0;
+  for (auto _ : state) {
+    foothold::computeWindowCoefficients(map, nominals[next], foot_direction, window);
+    next = (next + 1) % nominals.size();
+    benchmark::DoNotOptimize(window.k3.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * 15 * 15);
+}
+BENCHMARK_CAPTURE(BM_Window15, inclined_foot, kInclined);
+BENCHMARK_CAPTURE(BM_Window15, vertical_foot, kVertical);
+
+void BM_WholeMap400(benchmark::State& state, const Eigen::Vector3d& foot_direction) {
+  const foothold::HeightGrid map = roughMap(400, 400);
+  foothold::CoefficientMaps out;
+  foothold::computeMapCoefficients(map, foot_direction, {0.0, 0.0}, out);  // allocate once
+  for (auto _ : state) {
+    foothold::computeMapCoefficients(map, foot_direction, {0.0, 0.0}, out);
+    benchmark::DoNotOptimize(out.k3.values().data());
+    benchmark::ClobberMemory();
+  }
+  // items/s = cells/s.
+  state.SetItemsProcessed(state.iterations() * 400 * 400);
+}
+BENCHMARK_CAPTURE(BM_WholeMap400, inclined_foot, kInclined)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_WholeMap400, vertical_foot, kVertical)->Unit(benchmark::kMicrosecond);
+
+void BM_SingleCell(benchmark::State& state) {
+  const foothold::HeightGrid map = roughMap(400, 400);
+  int col = 1;
+  for (auto _ : state) {
+    auto k = foothold::computeCoefficients(map, {200, col}, kInclined, {0.0, 0.0});
+    benchmark::DoNotOptimize(k);
+    col = col == 398 ? 1 : col + 1;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SingleCell);
+
+}  // namespace
+
+BENCHMARK_MAIN();
