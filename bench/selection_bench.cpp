@@ -1,0 +1,221 @@
+// Speed of decision-surface evaluation and foothold selection.
+//
+// The surface is a degree-3 polynomial in K1, K2, K3 (20 terms) fitted to
+// samples drawn from the benchmark map itself, so that the cells are inside
+// its training bounds. The map is 400 × 400 cells of 5 mm of smooth bumps
+// plus roughness. Per-window figures include the K1..K4 computation.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "foothold/features/terrain_coefficients.hpp"
+#include "foothold/learning/decision_surface.hpp"
+#include "foothold/selection/baseline_planners.hpp"
+#include "foothold/selection/foothold_selector.hpp"
+
+namespace {
+
+using namespace foothold;
+
+constexpr int kMapCells = 400;
+const Eigen::Vector3d kFootDirection(0.2, 0.0, -1.0);
+
+HeightGrid roughMap() {
+  GridGeometry g;
+  g.rows = kMapCells;
+  g.cols = kMapCells;
+  g.resolution = 0.005;
+  HeightGrid map(g);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.001);
+  for (int r = 0; r < g.rows; ++r) {
+    for (int c = 0; c < g.cols; ++c) {
+      const double x = c * g.resolution;
+      const double y = r * g.resolution;
+      map(r, c) = 0.02 * std::sin(x * 25.0) * std::cos(y * 19.0) + noise(rng);
+    }
+  }
+  return map;
+}
+
+const HeightGrid& benchMap() {
+  static const HeightGrid map = roughMap();
+  return map;
+}
+
+std::shared_ptr<const DecisionSurface> benchSurface() {
+  static const std::shared_ptr<const DecisionSurface> surface = [] {
+    const HeightGrid& map = benchMap();
+    CoefficientMaps k;
+    computeMapCoefficients(map, kFootDirection, Eigen::Vector2d(1.0, 1.0), k);
+    SampleSet samples;
+    std::mt19937_64 rng(9);
+    std::normal_distribution<double> noise(0.0, 0.01);
+    for (int r = 0; r < map.rows(); ++r) {
+      for (int c = 0; c < map.cols(); ++c) {
+        const TerrainCoefficients t{k.k1(r, c), k.k2(r, c), k.k3(r, c), 0.0};
+        if (std::isnan(t.k1) || std::isnan(t.k3)) continue;
+        samples.samples.push_back(
+            {t, 0.05 + 2.0 * t.k2 + 0.5 * std::abs(t.k1) + 0.02 * (3.2 - t.k3) + noise(rng)});
+      }
+    }
+    return std::make_shared<const DecisionSurface>(DecisionSurface::fit(
+        discretiseSamples(samples, parseInputList("K1,K2,K3"), {10}), FitOptions{3}));
+  }();
+  return surface;
+}
+
+// Nominal footholds spread over the map's interior, so that successive
+// windows read different memory.
+std::vector<Eigen::Vector2d> nominals() {
+  std::vector<Eigen::Vector2d> out;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> coordinate(0.1, 1.9);
+  for (int i = 0; i < 256; ++i)
+    out.emplace_back(coordinate(rng), coordinate(rng));
+  return out;
+}
+
+void BM_SurfaceEvaluate(benchmark::State& state) {
+  const auto surface = benchSurface();
+  const TrainingPoints& p = surface->trainingPoints();
+  std::vector<TerrainCoefficients> points;
+  for (Eigen::Index i = 0; i < p.size(); ++i)
+    points.push_back({p.x(i, 0), p.x(i, 1), p.x(i, 2), 0.0});
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(surface->evaluate(points[i]));
+    i = i + 1 == points.size() ? 0 : i + 1;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel("degree 3, K1,K2,K3 (20 terms)");
+}
+BENCHMARK(BM_SurfaceEvaluate);
+
+void BM_FeatureWindowOnly(benchmark::State& state) {
+  const HeightGrid& map = benchMap();
+  const auto targets = nominals();
+  FeatureWindow window;
+  window.resize(15);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    computeWindowCoefficients(map, targets[i], kFootDirection, window);
+    benchmark::DoNotOptimize(window.k3.data());
+    i = (i + 1) % targets.size();
+  }
+  state.SetItemsProcessed(state.iterations() * 225);
+  state.SetLabel("15x15 K1..K4, items = cells");
+}
+BENCHMARK(BM_FeatureWindowOnly);
+
+void BM_SelectWindow(benchmark::State& state, FootholdPlanner& planner) {
+  const HeightGrid& map = benchMap();
+  const auto targets = nominals();
+  SelectionWorkspace workspace;
+  workspace.resize(planner.windowSize());
+  std::size_t i = 0;
+  int found = 0;
+  for (auto _ : state) {
+    const FootholdChoice choice = planner.choose(
+        {.map = map, .nominal_xy = targets[i], .foot_direction = kFootDirection}, workspace);
+    found += choice.found ? 1 : 0;
+    benchmark::DoNotOptimize(choice);
+    i = (i + 1) % targets.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["found"] = benchmark::Counter(found, benchmark::Counter::kAvgIterations);
+  state.SetLabel("15x15 window incl. features, items = windows");
+}
+
+void BM_SelectWindowLearned(benchmark::State& state) {
+  FootholdSelector planner(benchSurface());
+  BM_SelectWindow(state, planner);
+}
+BENCHMARK(BM_SelectWindowLearned);
+
+void BM_SelectWindowLearnedWithReachability(benchmark::State& state) {
+  // A cheap stand-in for an IK test: a sphere of reach around a hip point.
+  FootholdSelector planner(benchSurface());
+  const ReachabilityPredicate within_reach = [](const Eigen::Vector3d& foot) {
+    return (foot - Eigen::Vector3d(foot.x() + 0.01, foot.y(), 0.1)).squaredNorm() < 0.2 * 0.2;
+  };
+  const HeightGrid& map = benchMap();
+  const auto targets = nominals();
+  SelectionWorkspace workspace;
+  workspace.resize(planner.windowSize());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(planner.choose({.map = map,
+                                             .nominal_xy = targets[i],
+                                             .foot_direction = kFootDirection,
+                                             .reachable = &within_reach},
+                                            workspace));
+    i = (i + 1) % targets.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SelectWindowLearnedWithReachability);
+
+void BM_SelectWindowHeuristic(benchmark::State& state) {
+  HeuristicPlanner planner;
+  BM_SelectWindow(state, planner);
+}
+BENCHMARK(BM_SelectWindowHeuristic);
+
+void BM_SelectWindowRandom(benchmark::State& state) {
+  RandomPlanner planner({}, 1);
+  BM_SelectWindow(state, planner);
+}
+BENCHMARK(BM_SelectWindowRandom);
+
+void BM_WholeMapScore(benchmark::State& state) {
+  // K1..K4 of all 160 000 cells, then Q = P + 8·K4 and the bounds test for each.
+  const HeightGrid& map = benchMap();
+  const auto surface = benchSurface();
+  CoefficientMaps k;
+  HeightGrid q(map.geometry());
+  const Eigen::Vector2d nominal(1.0, 1.0);
+  const std::size_t n = map.geometry().cellCount();
+  for (auto _ : state) {
+    computeMapCoefficients(map, kFootDirection, nominal, k);
+    const double* k1 = k.k1.values().data();
+    const double* k2 = k.k2.values().data();
+    const double* k3 = k.k3.values().data();
+    const double* k4 = k.k4.values().data();
+    double* out = q.values().data();
+    surface->evaluateColumns({k1, k2, k3, k4}, n, out);
+    for (std::size_t i = 0; i < n; ++i) {
+      const TerrainCoefficients t{k1[i], k2[i], k3[i], k4[i]};
+      out[i] =
+          surface->inBounds(t) ? out[i] + 8.0 * t.k4 : std::numeric_limits<double>::quiet_NaN();
+    }
+    benchmark::DoNotOptimize(out);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+  state.SetLabel("400x400 map incl. features, items = cells");
+}
+BENCHMARK(BM_WholeMapScore)->Unit(benchmark::kMillisecond);
+
+void BM_WholeMapEvaluateOnly(benchmark::State& state) {
+  const HeightGrid& map = benchMap();
+  const auto surface = benchSurface();
+  CoefficientMaps k;
+  computeMapCoefficients(map, kFootDirection, Eigen::Vector2d(1.0, 1.0), k);
+  HeightGrid q(map.geometry());
+  const std::size_t n = map.geometry().cellCount();
+  for (auto _ : state) {
+    surface->evaluateColumns(
+        {k.k1.values().data(), k.k2.values().data(), k.k3.values().data(), nullptr}, n,
+        q.values().data());
+    benchmark::DoNotOptimize(q.values().data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+  state.SetLabel("400x400 map, P only (evaluateColumns), items = cells");
+}
+BENCHMARK(BM_WholeMapEvaluateOnly)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,402 @@
+#include "foothold/learning/decision_surface.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <random>
+
+#include "foothold/core/error.hpp"
+#include "learning/synthetic_samples.hpp"
+#include "learning/test_support.hpp"
+
+namespace foothold {
+namespace {
+
+using testing::CoefficientBox;
+using testing::knownSlipPolynomial;
+using testing::makeSyntheticSamples;
+
+const std::vector<TerrainInput> kK1K2K3 = {TerrainInput::kK1, TerrainInput::kK2, TerrainInput::kK3};
+// Noise of the synthetic slip and the tolerance a fit to it must meet.
+constexpr double kNoise = 0.02;
+constexpr double kNoisyTolerance = 0.005;
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+// Points spread over the box (and 20 % beyond it) for comparing predictions.
+std::vector<TerrainCoefficients> probePoints(int count, double overshoot = 0.0) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-overshoot, 1.0 + overshoot);
+  const CoefficientBox box;
+  std::vector<TerrainCoefficients> out;
+  for (int i = 0; i < count; ++i) {
+    out.push_back({box.lower.k1 + (box.upper.k1 - box.lower.k1) * unit(rng),
+                   box.lower.k2 + (box.upper.k2 - box.lower.k2) * unit(rng),
+                   box.lower.k3 + (box.upper.k3 - box.lower.k3) * unit(rng),
+                   box.lower.k4 + (box.upper.k4 - box.lower.k4) * unit(rng)});
+  }
+  return out;
+}
+
+TEST(DecisionSurface, RecoversAKnownPolynomialExactlyFromNoiseFreeSamples) {
+  const auto truth = knownSlipPolynomial(3);
+  const SampleSet samples = makeSyntheticSamples(400, 0.0, truth);
+  const DecisionSurface s = DecisionSurface::fit(trainingPointsFromSamples(samples, kK1K2K3), {3});
+  ASSERT_EQ(s.coefficients().size(), truth.coefficients.size());
+  for (std::size_t t = 0; t < truth.coefficients.size(); ++t) {
+    EXPECT_NEAR(s.coefficients()[t], truth.coefficients[t], 1e-10) << "term " << t;
+  }
+  for (const auto& k : probePoints(200))
+    EXPECT_NEAR(s.evaluate(k), truth(k), 1e-10);
+  EXPECT_EQ(s.statistics().points, 400);
+  EXPECT_EQ(s.statistics().terms, 20);
+  EXPECT_EQ(s.statistics().rank, 20);
+  EXPECT_LT(s.statistics().rms_residual, 1e-12);
+  EXPECT_LT(s.statistics().max_abs_residual, 1e-11);
+}
+
+TEST(DecisionSurface, RecoversAKnownPolynomialFromNoisySamples) {
+  const auto truth = knownSlipPolynomial(3);
+  const SampleSet samples = makeSyntheticSamples(20000, kNoise, truth);
+  const DecisionSurface s = DecisionSurface::fit(trainingPointsFromSamples(samples, kK1K2K3), {3});
+  // Standard errors of this design: below 1e-3 for a coefficient, 2e-3 for a
+  // prediction in a corner of the box (the highest leverage).
+  for (std::size_t t = 0; t < truth.coefficients.size(); ++t) {
+    EXPECT_NEAR(s.coefficients()[t], truth.coefficients[t], kNoisyTolerance) << "term " << t;
+  }
+  for (const auto& k : probePoints(500)) {
+    EXPECT_NEAR(s.evaluate(k), truth(k), 2 * kNoisyTolerance);
+  }
+  // The residual of a right model is the noise.
+  EXPECT_NEAR(s.statistics().rms_residual, kNoise, 0.05 * kNoise);
+}
+
+TEST(DecisionSurface, DiscretisedFitFollowsTheTrend) {
+  const auto truth = knownSlipPolynomial(3);
+  const SampleSet samples = makeSyntheticSamples(20000, kNoise, truth);
+  const TrainingPoints bins = discretiseSamples(samples, kK1K2K3, {8});
+  const DecisionSurface s = DecisionSurface::fit(bins, {3});
+  EXPECT_EQ(s.statistics().points, bins.size());
+  EXPECT_EQ(s.trainingPoints().bins_per_axis, 8);
+  for (const auto& k : probePoints(500))
+    EXPECT_NEAR(s.evaluate(k), truth(k), 2 * kNoisyTolerance);
+}
+
+TEST(DecisionSurface, QrAndSvdFitsAgree) {
+  const SampleSet samples = makeSyntheticSamples(3000, kNoise, knownSlipPolynomial(3));
+  const TrainingPoints points = discretiseSamples(samples, kK1K2K3, {6});
+  FitOptions qr_options{4, LeastSquaresSolver::kColumnPivotingQr};
+  FitOptions svd_options{4, LeastSquaresSolver::kSvd};
+  const DecisionSurface qr = DecisionSurface::fit(points, qr_options);
+  const DecisionSurface svd = DecisionSurface::fit(points, svd_options);
+  for (std::size_t t = 0; t < qr.coefficients().size(); ++t) {
+    EXPECT_NEAR(qr.coefficients()[t], svd.coefficients()[t], 1e-9) << "term " << t;
+  }
+  for (const auto& k : probePoints(300, 0.2))
+    EXPECT_NEAR(qr.evaluate(k), svd.evaluate(k), 1e-9);
+  EXPECT_EQ(qr.statistics().rank, svd.statistics().rank);
+  EXPECT_NEAR(qr.statistics().rms_residual, svd.statistics().rms_residual, 1e-12);
+}
+
+TEST(DecisionSurface, ConditionNumberIsThatOfTheScaledDesign) {
+  const SampleSet samples = makeSyntheticSamples(300, kNoise, knownSlipPolynomial(2));
+  const TrainingPoints points = trainingPointsFromSamples(samples, kK1K2K3);
+  const DecisionSurface s = DecisionSurface::fit(points, {2});
+  // Independent computation: design in u = scaled inputs, Jacobi SVD.
+  const PolynomialBasis basis(3, 2);
+  const CoefficientBox box;
+  Eigen::MatrixXd design(points.size(), basis.size());
+  std::vector<double> row(static_cast<std::size_t>(basis.size()));
+  for (Eigen::Index p = 0; p < points.size(); ++p) {
+    std::vector<double> u;
+    for (Eigen::Index i = 0; i < 3; ++i) {
+      u.push_back(testing::scaledInput(box, kK1K2K3[static_cast<std::size_t>(i)], points.x(p, i)));
+    }
+    basis.evaluate(u, row);
+    for (int t = 0; t < basis.size(); ++t)
+      design(p, t) = row[static_cast<std::size_t>(t)];
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(design);
+  const double expected = svd.singularValues()(0) / svd.singularValues()(basis.size() - 1);
+  EXPECT_NEAR(s.statistics().condition_number, expected, 1e-8 * expected);
+  EXPECT_GE(s.statistics().condition_number, 1.0);
+}
+
+TEST(DecisionSurface, PredictionsDoNotDependOnUnits) {
+  const auto truth = knownSlipPolynomial(3);
+  const SampleSet metres = makeSyntheticSamples(2000, kNoise, truth);
+  // The same data with K1, K2 in millimetres and K3 in degrees.
+  constexpr double kMm = 1000.0;
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  SampleSet other = metres;
+  for (auto& sample : other.samples) {
+    sample.k.k1 *= kMm;
+    sample.k.k2 *= kMm;
+    sample.k.k3 *= kDeg;
+  }
+  const DecisionSurface a = DecisionSurface::fit(discretiseSamples(metres, kK1K2K3, {7}), {3});
+  const DecisionSurface b = DecisionSurface::fit(discretiseSamples(other, kK1K2K3, {7}), {3});
+  for (const auto& k : probePoints(300, 0.2)) {
+    const TerrainCoefficients k_other{k.k1 * kMm, k.k2 * kMm, k.k3 * kDeg, k.k4};
+    EXPECT_NEAR(a.evaluate(k), b.evaluate(k_other), 1e-9);
+    EXPECT_EQ(a.inBounds(k), b.inBounds(k_other));
+  }
+  EXPECT_NEAR(a.statistics().condition_number, b.statistics().condition_number,
+              1e-6 * a.statistics().condition_number);
+}
+
+TEST(DecisionSurface, TooFewPointsIsAClearError) {
+  const SampleSet samples = makeSyntheticSamples(12, 0.0, knownSlipPolynomial(1));
+  const std::string message = errorOf(
+      [&] { (void)DecisionSurface::fit(trainingPointsFromSamples(samples, kK1K2K3), {3}); });
+  EXPECT_NE(message.find("too few points"), std::string::npos) << message;
+  EXPECT_NE(message.find("20 terms"), std::string::npos) << message;
+  EXPECT_NE(message.find("lower degree"), std::string::npos) << message;
+  EXPECT_NO_THROW((void)DecisionSurface::fit(trainingPointsFromSamples(samples, kK1K2K3), {2}));
+}
+
+TEST(DecisionSurface, AConstantInputIsAClearError) {
+  SampleSet samples = makeSyntheticSamples(500, kNoise, knownSlipPolynomial(1));
+  for (auto& sample : samples.samples)
+    sample.k.k3 = std::numbers::pi;
+  const std::string message =
+      errorOf([&] { (void)DecisionSurface::fit(discretiseSamples(samples, kK1K2K3, {5}), {2}); });
+  EXPECT_NE(message.find("K3"), std::string::npos) << message;
+  EXPECT_NE(message.find("same value"), std::string::npos) << message;
+  EXPECT_NE(message.find("rank-deficient"), std::string::npos) << message;
+  // Equal up to rounding noise is still constant, not a fit to the noise.
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    samples.samples[s].k.k3 = std::numbers::pi * (1.0 + (s % 2 ? 2e-16 : -2e-16));
+  }
+  EXPECT_NE(errorOf([&] {
+              (void)DecisionSurface::fit(trainingPointsFromSamples(samples, kK1K2K3), {2});
+            }).find("same value"),
+            std::string::npos);
+  // Without K3 the same data fits.
+  EXPECT_NO_THROW(
+      (void)DecisionSurface::fit(discretiseSamples(samples, parseInputList("K1,K2"), {5}), {2}));
+}
+
+TEST(DecisionSurface, ARankDeficientDesignIsAClearError) {
+  // K3 takes only two values: u3² is the constant monomial on the data.
+  SampleSet samples = makeSyntheticSamples(500, kNoise, knownSlipPolynomial(1));
+  for (std::size_t s = 0; s < samples.size(); ++s)
+    samples.samples[s].k.k3 = s % 2 ? 2.0 : 3.0;
+  const std::string message =
+      errorOf([&] { (void)DecisionSurface::fit(discretiseSamples(samples, kK1K2K3, {5}), {2}); });
+  EXPECT_NE(message.find("rank-deficient (rank "), std::string::npos) << message;
+  EXPECT_NE(message.find("lower degree"), std::string::npos) << message;
+  EXPECT_NO_THROW((void)DecisionSurface::fit(discretiseSamples(samples, kK1K2K3, {5}), {1}));
+}
+
+TEST(DecisionSurface, DegreeZeroIsTheMeanSlip) {
+  SampleSet samples;
+  samples.samples = {{{0, 0, 3, 0}, 0.1}, {{0.01, 0, 3, 0}, 0.3}, {{0.02, 0.01, 3, 0}, 0.5}};
+  const DecisionSurface s =
+      DecisionSurface::fit(trainingPointsFromSamples(samples, parseInputList("K1")), {0});
+  EXPECT_NEAR(s.evaluate(TerrainCoefficients{0.015, 0, 0, 0}), 0.3, 1e-15);
+  EXPECT_EQ(s.statistics().terms, 1);
+}
+
+TEST(DecisionSurface, BoundsAreTheTrainingBox) {
+  const SampleSet samples = makeSyntheticSamples(300, kNoise, knownSlipPolynomial(1));
+  const DecisionSurface s = DecisionSurface::fit(trainingPointsFromSamples(samples, kK1K2K3), {2});
+  const CoefficientBox box;
+  EXPECT_DOUBLE_EQ(s.lowerBounds()[1], box.lower.k2);
+  EXPECT_DOUBLE_EQ(s.upperBounds()[2], box.upper.k3);
+  EXPECT_TRUE(s.inBounds(box.lower));
+  EXPECT_TRUE(s.inBounds(box.upper));
+  TerrainCoefficients k = box.upper;
+  k.k4 = 100.0;  // not an input: ignored
+  EXPECT_TRUE(s.inBounds(k));
+  k.k2 = box.upper.k2 + 1e-6 * (box.upper.k2 - box.lower.k2);
+  EXPECT_FALSE(s.inBounds(k));
+  k = box.lower;
+  k.k1 = std::nan("");
+  EXPECT_FALSE(s.inBounds(k));
+  EXPECT_TRUE(std::isnan(s.evaluate(k)));
+  k = box.lower;
+  k.k4 = std::nan("");
+  EXPECT_TRUE(std::isfinite(s.evaluate(k)));
+  const std::vector<double> x = {box.lower.k1, box.lower.k2, box.lower.k3};
+  EXPECT_TRUE(s.inBounds(std::span<const double>(x)));
+  EXPECT_EQ(s.evaluate(std::span<const double>(x)), s.evaluate(box.lower));
+}
+
+TEST(DecisionSurface, BatchAndColumnEvaluationMatchSingleBitForBit) {
+  const SampleSet samples = makeSyntheticSamples(400, kNoise, knownSlipPolynomial(3));
+  // Degree 3 runs the unrolled kernel, degree 7 the generic loop.
+  for (const int degree : {3, 7}) {
+    const DecisionSurface s =
+        DecisionSurface::fit(trainingPointsFromSamples(samples, kK1K2K3), {degree});
+    const auto probes = probePoints(50, 0.1);
+    std::vector<double> out(probes.size());
+    s.evaluate(probes, out);
+    std::vector<double> k1, k2, k3, k4;
+    for (const auto& k : probes) {
+      k1.push_back(k.k1);
+      k2.push_back(k.k2);
+      k3.push_back(k.k3);
+      k4.push_back(k.k4);
+    }
+    k2[7] = std::nan("");  // an unknown input: NaN and outside
+    std::vector<double> columns_out(probes.size());
+    std::vector<std::uint8_t> inside(probes.size());
+    s.evaluateColumns({k1.data(), k2.data(), k3.data(), nullptr}, probes.size(), columns_out.data(),
+                      inside.data());
+    std::vector<double> without_flags(probes.size());
+    s.evaluateColumns({k1.data(), k2.data(), k3.data(), k4.data()}, probes.size(),
+                      without_flags.data());
+    int outside = 0;
+    for (std::size_t i = 0; i < probes.size(); ++i) {
+      TerrainCoefficients k = probes[i];
+      k.k2 = k2[i];
+      const double single = s.evaluate(k);
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(out[i]),
+                std::bit_cast<std::uint64_t>(s.evaluate(probes[i])));
+      if (i == 7) {
+        EXPECT_TRUE(std::isnan(columns_out[i]));
+      } else {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(columns_out[i]),
+                  std::bit_cast<std::uint64_t>(single))
+            << "degree " << degree;
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(without_flags[i]),
+                  std::bit_cast<std::uint64_t>(single));
+      }
+      EXPECT_EQ(inside[i] == 1, s.inBounds(k)) << i;
+      outside += inside[i] == 0 ? 1 : 0;
+    }
+    EXPECT_GT(outside, 1) << "the probes reach beyond the bounds";
+    EXPECT_LT(outside, 50);
+    std::vector<double> short_out(3);
+    EXPECT_THROW(s.evaluate(probes, short_out), std::invalid_argument);
+  }
+}
+
+TEST(DecisionSurface, RejectsBadOptionsAndMalformedPoints) {
+  const TrainingPoints points =
+      trainingPointsFromSamples(makeSyntheticSamples(300, kNoise, knownSlipPolynomial(1)), kK1K2K3);
+  EXPECT_THROW((void)DecisionSurface::fit(points, {kMaxPolynomialDegree + 1}), InputError);
+  FitOptions bad_tolerance;
+  bad_tolerance.rank_tolerance = 0.0;
+  EXPECT_THROW((void)DecisionSurface::fit(points, bad_tolerance), InputError);
+  TrainingPoints broken = points;
+  broken.slip[3] = std::nan("");
+  EXPECT_THROW((void)DecisionSurface::fit(broken, {2}), InputError);
+  broken = points;
+  broken.counts.pop_back();
+  EXPECT_THROW((void)DecisionSurface::fit(broken, {2}), InputError);
+}
+
+class SurfaceJson : public ::testing::Test {
+ protected:
+  DecisionSurface surface = DecisionSurface::fit(
+      discretiseSamples(makeSyntheticSamples(3000, kNoise, knownSlipPolynomial(3)), kK1K2K3, {6}),
+      {3});
+
+  std::string loadError(const nlohmann::json& doc) const {
+    return errorOf([&] { (void)DecisionSurface::fromJson(doc.dump(), "s.json"); });
+  }
+};
+
+TEST_F(SurfaceJson, RoundTripPredictsBitIdentically) {
+  testing::ScratchDirectory dir;
+  surface.save(dir / "s.json");
+  const DecisionSurface back = DecisionSurface::load(dir / "s.json");
+  for (const auto& k : probePoints(1000, 0.3)) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(back.evaluate(k)),
+              std::bit_cast<std::uint64_t>(surface.evaluate(k)));
+    EXPECT_EQ(back.inBounds(k), surface.inBounds(k));
+  }
+  EXPECT_EQ(back.inputs(), surface.inputs());
+  EXPECT_EQ(back.degree(), 3);
+  EXPECT_EQ(back.statistics().rank, surface.statistics().rank);
+  EXPECT_EQ(back.statistics().condition_number, surface.statistics().condition_number);
+  EXPECT_EQ(back.trainingPoints().x, surface.trainingPoints().x);
+  EXPECT_EQ(back.trainingPoints().counts, surface.trainingPoints().counts);
+  EXPECT_EQ(back.trainingPoints().sample_count, 3000u);
+  EXPECT_EQ(back.toJson(), surface.toJson());
+}
+
+TEST_F(SurfaceJson, FutureVersionIsAClearError) {
+  auto doc = nlohmann::json::parse(surface.toJson());
+  doc["format_version"] = kDecisionSurfaceFormatVersion + 1;
+  const std::string message = loadError(doc);
+  EXPECT_NE(message.find("newer foothold"), std::string::npos) << message;
+  doc["format_version"] = 0;
+  EXPECT_NE(loadError(doc).find("format_version"), std::string::npos);
+  doc["format_version"] = "1";
+  EXPECT_NE(loadError(doc).find("must be an integer"), std::string::npos);
+}
+
+TEST_F(SurfaceJson, EveryMissingKeyIsNamed) {
+  const auto original = nlohmann::json::parse(surface.toJson());
+  const std::vector<std::vector<std::string>> keys = {{"format_version"},
+                                                      {"kind"},
+                                                      {"inputs"},
+                                                      {"degree"},
+                                                      {"training_bounds", "lower"},
+                                                      {"training_bounds", "upper"},
+                                                      {"exponents"},
+                                                      {"coefficients"},
+                                                      {"fit", "rank"},
+                                                      {"fit", "condition_number"},
+                                                      {"training_points", "centres"},
+                                                      {"training_points", "counts"}};
+  for (const auto& key : keys) {
+    auto doc = original;
+    std::string path = key[0];
+    if (key.size() == 1) {
+      doc.erase(key[0]);
+    } else {
+      doc[key[0]].erase(key[1]);
+      path += "." + key[1];
+    }
+    const std::string message = loadError(doc);
+    EXPECT_NE(message.find("missing key '" + path + "'"), std::string::npos) << message;
+    EXPECT_NE(message.find("s.json"), std::string::npos) << message;
+  }
+}
+
+TEST_F(SurfaceJson, InconsistentContentIsAnError) {
+  const auto original = nlohmann::json::parse(surface.toJson());
+  auto doc = original;
+  doc["coefficients"].erase(0);
+  EXPECT_NE(loadError(doc).find("'coefficients'"), std::string::npos);
+  doc = original;
+  std::swap(doc["exponents"][1], doc["exponents"][2]);
+  EXPECT_NE(loadError(doc).find("monomial order"), std::string::npos);
+  doc = original;
+  doc["kind"] = "something else";
+  EXPECT_NE(loadError(doc).find("'kind'"), std::string::npos);
+  doc = original;
+  doc["inputs"] = {"K1", "K9", "K3"};
+  EXPECT_NE(loadError(doc).find("K9"), std::string::npos);
+  doc = original;
+  doc["training_bounds"]["upper"][0] = doc["training_bounds"]["lower"][0];
+  EXPECT_NE(loadError(doc).find("lower < upper"), std::string::npos);
+  doc = original;
+  doc["coefficients"][0] = nullptr;
+  EXPECT_NE(loadError(doc).find("coefficients[0]"), std::string::npos);
+  EXPECT_NE(errorOf([] {
+              (void)DecisionSurface::fromJson("{ not json", "s.json");
+            }).find("not valid JSON"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { (void)DecisionSurface::load("/nonexistent/s.json"); }).find("cannot open"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace foothold

@@ -1,0 +1,84 @@
+// Helpers shared by the learning and selection tests: a scratch directory
+// per test and a runner for end-to-end runs of the `foothold` tool.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace foothold::testing {
+
+/// A fresh directory under the system temp dir, removed at destruction.
+class ScratchDirectory {
+ public:
+  ScratchDirectory() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    // Built by appending: GCC 12 warns falsely (-Wrestrict) on "x" + std::string.
+    std::string name = "foothold-";
+    if (info != nullptr) {
+      name.append(info->test_suite_name()).append("-").append(info->name());
+    }
+    name.append("-").append(std::to_string(::getpid()));
+    for (char& c : name) {
+      if (c == '/') c = '_';
+    }
+    path_ = std::filesystem::temp_directory_path() / name;
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+  [[nodiscard]] std::filesystem::path operator/(const std::string& name) const {
+    return path_ / name;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline std::string readText(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  std::ostringstream out;
+  out << file.rdbuf();
+  return out.str();
+}
+
+inline void writeText(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+/// Exit code, standard output and standard error of one run of the tool.
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `foothold <arguments>` (arguments are passed through the shell as
+/// written) with its output captured in files of `scratch`.
+inline CliRun runCli(const ScratchDirectory& scratch, const std::string& arguments) {
+  const auto out_path = scratch / "cli.stdout";
+  const auto err_path = scratch / "cli.stderr";
+  const std::string command = std::string("'") + FOOTHOLD_CLI_PATH + "' " + arguments + " >'" +
+                              out_path.string() + "' 2>'" + err_path.string() + "'";
+  const int status = std::system(command.c_str());
+  CliRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = readText(out_path);
+  run.err = readText(err_path);
+  return run;
+}
+
+}  // namespace foothold::testing

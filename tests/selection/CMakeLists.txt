@@ -1,0 +1,4 @@
+foothold_add_test(selection
+  SOURCES allocation_test.cpp baseline_planners_test.cpp foothold_selector_test.cpp
+          score_cli_test.cpp score_table_test.cpp
+  DEPENDS foothold::selection foothold::grid)
