@@ -66,6 +66,7 @@ if(FOOTHOLD_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+  add_subdirectory(examples)
 endif()
 
 if(FOOTHOLD_BUILD_BENCHMARKS)
