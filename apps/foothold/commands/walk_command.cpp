@@ -1,0 +1,131 @@
+// `foothold walk`: one simulated walk of the hexapod over a terrain, with a
+// foothold planner, writing the trajectory, the stances and a summary
+// (docs/walk.md). The run itself is foothold::runWalk (experiments).
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "foothold/control/gait_params.hpp"
+#include "foothold/core/error.hpp"
+#include "foothold/experiments/walk_run.hpp"
+#include "foothold/grid/map_io.hpp"
+#include "foothold/robot/hexapod_yaml.hpp"
+#include "foothold/terrain/terrain_generator.hpp"
+#include "foothold/terrain/terrain_kind.hpp"
+
+namespace foothold::cli {
+namespace {
+
+struct WalkOptions {
+  std::string terrain_file;
+  std::string kind;
+  std::uint64_t terrain_seed = 1;
+  std::uint64_t seed = 0;
+  std::string planner = "nominal";
+  std::string path = "forward 0.5";
+  std::string map_source = "truth";
+  std::string select_at;
+  std::string robot;
+  std::string gait;
+  std::string start;
+  std::string out;
+  CLI::Option* seed_option = nullptr;
+};
+
+void runWalkCommand(const WalkOptions& o) {
+  WalkSetup setup;
+  if (!o.robot.empty()) setup.model = loadHexapodModel(o.robot);
+  if (!o.gait.empty()) setup.gait = loadGaitParams(o.gait);
+  if (!o.select_at.empty()) setup.gait.select_at = parseFootholdTiming(o.select_at);
+  setup.path = parseWalkPath(o.path);
+  setup.planner = parsePlannerSpec(o.planner);
+  setup.map_source = parseMapSource(o.map_source);
+  if (o.seed_option->count() > 0) setup.seed = o.seed;
+  if (!o.start.empty()) {
+    const Eigen::Vector3d s = parseVector3(o.start, "--start");
+    setup.start = Eigen::Vector3d(s.x(), s.y(), s.z() * std::numbers::pi / 180.0);
+  }
+  if (!o.terrain_file.empty()) {
+    setup.terrain = loadHeightGrid(o.terrain_file);
+  } else {
+    TerrainRequest request;
+    request.kind = parseTerrainKind(o.kind);
+    request.seed = o.terrain_seed;
+    setup.terrain = generateTerrain(request);
+  }
+  const std::filesystem::path dir(o.out);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw InputError("--out: cannot create directory '" + o.out + "'");
+  }
+
+  const WalkResult r = runWalk(setup);
+  writeWalkResults(r, setup, dir);
+  const std::string end =
+      r.completed ? "completed" : (r.timed_out ? "timed out" : std::string(toString(r.status)));
+  std::cout << fmt::format(
+      "walk ({}, seed {}): {} after {:.2f} s; distance {:.3f} m, heading error {:.1f} deg, "
+      "max orientation error {:.1f} deg, mean slip {:.4f} over {} stances, {} steps not "
+      "achievable; {:.1f}x real time -> {}\n",
+      r.planner, r.seed, end, r.sim_time, r.distance, r.heading_error * 180.0 / std::numbers::pi,
+      r.max_orientation_error * 180.0 / std::numbers::pi, r.mean_slip, r.slip_samples,
+      r.steps_not_achievable, r.wall_time > 0.0 ? r.sim_time / r.wall_time : 0.0, o.out);
+}
+
+}  // namespace
+
+void addWalkCommand(CLI::App& app) {
+  auto options = std::make_shared<WalkOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "walk",
+      "Simulate the hexapod walking a path over a terrain with a foothold planner (ODE). "
+      "Writes OUT/trajectory.csv, OUT/stances.csv and OUT/summary.json. A fall is a result "
+      "(exit 0); bad input exits 2, a diverging simulation 3. See docs/walk.md.");
+  auto* terrain = sub->add_option("--terrain", options->terrain_file,
+                                  "Terrain height map (.csv or .png with its YAML sidecar).");
+  auto* kind = sub->add_option("--kind", options->kind,
+                               "Generate the terrain instead: " + terrainKindNames());
+  terrain->excludes(kind);
+  kind->excludes(terrain);
+  sub->add_option("--terrain-seed", options->terrain_seed,
+                  "Seed of a generated rough or rocky terrain (default 1).");
+  options->seed_option = sub->add_option(
+      "--seed", options->seed,
+      "Seed of the run: noise and solver randomness; the same seed repeats a run bit for bit "
+      "on one build. Without it the run is non-deterministic and its seed is reported.");
+  sub->add_option(
+      "--planner", options->planner,
+      "nominal, random, heuristic, or a decision-surface .json file (default nominal).");
+  sub->add_option("--path", options->path,
+                  "Segments separated by ';': forward|back|left|right D [m], turn A [deg, + = "
+                  "left] (default \"forward 0.5\").");
+  sub->add_option("--map-source", options->map_source,
+                  "truth (the terrain itself) or sensor (the structured-light sensor's CAS "
+                  "elevation map) (default truth).");
+  sub->add_option("--select-at", options->select_at,
+                  "end-of-swing (the paper's timing, default) or before-swing.");
+  sub->add_option("--robot", options->robot,
+                  "Robot YAML file (default: the built-in Ragno, = configs/ragno.yaml).");
+  sub->add_option("--gait", options->gait, "Gait YAML file (default: configs/gait.yaml values).");
+  sub->add_option("--start", options->start,
+                  "Start pose x,y,yaw_deg [m, m, deg] (default: 0.25 m in from the low-x edge, "
+                  "centred in y, facing +x).");
+  sub->add_option("--out", options->out, "Output directory (created if missing).")->required();
+  sub->callback([options] {
+    if (options->terrain_file.empty() && options->kind.empty()) {
+      throw InputError("walk: give --terrain FILE or --kind KIND");
+    }
+    runWalkCommand(*options);
+  });
+}
+
+}  // namespace foothold::cli

@@ -1,0 +1,61 @@
+// Speed of the physics: the real-time factor (simulated seconds per wall
+// second, on one core) of the hexapod walking with its controller on a rough
+// height field of 400 × 400 cells of 5 mm. Issue target: at least 50×.
+// Reported as the counter "rtf" (simulated seconds per second of wall
+// time); the variants show where the time goes (solver iterations, terrain,
+// the sensor map).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "foothold/experiments/walk_run.hpp"
+#include "foothold/terrain/terrain_generator.hpp"
+
+namespace {
+
+foothold::HeightGrid terrain(foothold::TerrainKind kind) {
+  foothold::TerrainRequest request;
+  request.kind = kind;
+  request.size = Eigen::Vector2d(2.0, 2.0);  // 401 × 401 cells of 5 mm
+  request.seed = 3;
+  return foothold::generateTerrain(request);
+}
+
+void walk(benchmark::State& state, foothold::TerrainKind kind, int iterations,
+          foothold::MapSource source) {
+  foothold::WalkSetup setup;
+  setup.terrain = terrain(kind);
+  setup.path = foothold::parseWalkPath("forward 0.5");
+  setup.sim.solver_iterations = iterations;
+  setup.map_source = source;
+  setup.record_trajectory = false;
+  setup.seed = 1;
+  double simulated = 0.0;
+  for (auto _ : state) {
+    const foothold::WalkResult r = foothold::runWalk(setup);
+    benchmark::DoNotOptimize(r.mean_slip);
+    simulated += r.sim_time;
+  }
+  state.counters["rtf"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["sim_s"] = simulated / static_cast<double>(state.iterations());
+}
+
+void BM_WalkRough(benchmark::State& state) {
+  walk(state, foothold::TerrainKind::kRough, static_cast<int>(state.range(0)),
+       foothold::MapSource::kTruth);
+}
+BENCHMARK(BM_WalkRough)->Arg(20)->Arg(10)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_WalkFlat(benchmark::State& state) {
+  walk(state, foothold::TerrainKind::kFlat, 20, foothold::MapSource::kTruth);
+}
+BENCHMARK(BM_WalkFlat)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_WalkRoughSensorMap(benchmark::State& state) {
+  walk(state, foothold::TerrainKind::kRough, 20, foothold::MapSource::kSensor);
+}
+BENCHMARK(BM_WalkRoughSensorMap)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

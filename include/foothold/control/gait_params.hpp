@@ -1,0 +1,101 @@
+// Parameters of the tripod gait and of body control, loadable from YAML.
+//
+// One struct (GaitParams) with documented defaults sized for Ragno
+// (configs/gait.yaml lists every key with its default and unit;
+// docs/control.md explains each). Distances are metres, times seconds,
+// speeds metres per second; angles are degrees in YAML keys ending in _deg
+// and radians in the struct. Parsing is strict: an unknown key, a value of
+// the wrong type or out of range is an InputError naming the key.
+#pragma once
+
+#include <filesystem>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace foothold {
+
+/// When the swing legs choose their footholds (PAPER.md §IV-B).
+enum class FootholdTiming {
+  /// At the end of the nominal swing, then move over the chosen cell and put
+  /// the foot down (the paper's timing; default).
+  kEndOfSwing,
+  /// Before the swing; the swing then goes straight to the chosen cell,
+  /// clearing the mapped terrain along its path (the paper's "next step").
+  kBeforeSwing,
+};
+
+/// "end-of-swing" / "before-swing".
+[[nodiscard]] std::string_view toString(FootholdTiming timing) noexcept;
+/// Parses "end-of-swing" / "before-swing"; InputError naming the text otherwise.
+[[nodiscard]] FootholdTiming parseFootholdTiming(std::string_view text);
+
+/// Tripod gait, swing trajectory, foothold search and body control.
+struct GaitParams {
+  /// Trunk advance per half-cycle (one tripod's stance) walking forward or back [m], (0, 0.1].
+  double step_length = 0.04;
+  /// Trunk sideways shift per half-cycle walking left or right [m], (0, 0.1].
+  double lateral_step_length = 0.03;
+  /// Trunk rotation per half-cycle when turning [rad], (0, 30°].
+  double turn_step = 8.0 * std::numbers::pi / 180.0;
+  /// Swing apex above the higher of lift-off and touch-down point [m], (0, 0.1].
+  double step_height = 0.025;
+  /// Duration of the two transfer phases of a full gait cycle [s], (0.1, 10]:
+  /// each half-cycle's swing (and body motion) takes cycle_time / 2; the
+  /// placement of the feet after it is extra.
+  double cycle_time = 1.0;
+  /// Trunk clearance to walk at [m]; unset = the model's nominal stance
+  /// height. Must lie within the model's min/max trunk height.
+  std::optional<double> trunk_height;
+
+  /// Angle of the foot's final approach below the horizontal [rad], [30°, 90°]:
+  /// the foot comes down along f = cos·(horizontal swing direction) − sin·z,
+  /// the touch-down direction that K3 is computed with.
+  double touchdown_angle = 75.0 * std::numbers::pi / 180.0;
+  /// The approach starts this far before the expected foothold, along f [m], (0, 0.05].
+  double approach_distance = 0.01;
+  /// Foot speed while coming down and searching for ground [m/s], (0, 1].
+  double touchdown_speed = 0.08;
+  /// Deepest a swing foot searches below the expected foothold before it
+  /// gives up and stays there [m], (0, 0.15].
+  double max_reach_depth = 0.05;
+  /// After contact the foot target is pressed this far further along f [m], [0, 0.01].
+  double press_depth = 0.002;
+  /// Speed of the move over a foothold chosen after the swing [m/s], (0, 2].
+  double adjust_speed = 0.2;
+  /// Lift over the terrain during that move [m], [0, 0.05].
+  double adjust_clearance = 0.01;
+  /// Before-swing timing: the swing clears the mapped terrain along its path
+  /// by this much (foot surface above terrain) [m], [0, 0.1].
+  double swing_margin = 0.01;
+  FootholdTiming select_at = FootholdTiming::kEndOfSwing;
+
+  /// When > 0, the trunk's underside is also kept at least this far above
+  /// the highest mapped terrain under the trunk on each half-cycle's path
+  /// (not in the paper, whose body height follows the footholds only) [m],
+  /// [0, 0.1]; 0 = off.
+  double trunk_terrain_clearance = 0.0;
+  /// Largest speed of the commanded trunk height [m/s], (0, 1].
+  double height_rate = 0.05;
+  /// Step of the trunk-height search when no foothold is acceptable [m], (0, 0.05].
+  double height_search_step = 0.01;
+  /// Integral gain of the roll/pitch levelling [1/s], [0, 50]; 0 disables it.
+  double levelling_gain = 2.0;
+  /// Limit of the levelling correction of roll and pitch [rad], [0, 45°].
+  double max_levelling = 20.0 * std::numbers::pi / 180.0;
+  /// Standing time before the first step and after the last [s], [0, 10].
+  double stand_time = 0.3;
+
+  /// Throws InputError naming the first field out of range (YAML key names).
+  void validate() const;
+};
+
+/// Parses gait YAML text (keys as in configs/gait.yaml; every key optional,
+/// missing ones keep their defaults); `source` prefixes error messages.
+[[nodiscard]] GaitParams parseGaitParams(std::string_view yaml_text,
+                                         std::string_view source = "<gait yaml>");
+/// Reads and parses a gait file.
+[[nodiscard]] GaitParams loadGaitParams(const std::filesystem::path& path);
+
+}  // namespace foothold

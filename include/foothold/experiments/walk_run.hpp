@@ -1,0 +1,180 @@
+// One simulated walk: simulator + walking controller + foothold planner +
+// optional sensor mapping + measurements, as a library call.
+//
+// runWalk() is what `foothold walk` runs, and what data collection runs by
+// the thousand in parallel threads (each call owns its simulation; the
+// setup is read-only and may be shared). It places the robot standing at the
+// start pose, walks the path with the chosen planner reading either the true
+// terrain or the elevation map the structured-light sensor builds on the
+// way, and measures per stance phase of each foot the slippage r = d / |f|
+// (DESIGN.md "Slippage": d the distance between the foot's contact position
+// at the start and at the end of the stance, |f| the length of the intended
+// foot motion relative to the trunk), the terrain coefficients of the cell
+// it landed on, falls, the trunk pose over time, the orientation error
+// √(roll² + pitch²), the heading error at the end, the distance travelled
+// and the steps that were not achievable.
+//
+// A fall, leaving the terrain and a time-out are results; bad input throws
+// InputError and a diverging simulation SimulationError (no result).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "foothold/control/gait_params.hpp"
+#include "foothold/control/walk_path.hpp"
+#include "foothold/features/terrain_coefficients.hpp"
+#include "foothold/grid/grid.hpp"
+#include "foothold/learning/decision_surface.hpp"
+#include "foothold/mapping/elevation_map.hpp"
+#include "foothold/mapping/structured_light_sensor.hpp"
+#include "foothold/robot/hexapod_model.hpp"
+#include "foothold/selection/baseline_planners.hpp"
+#include "foothold/selection/foothold_selector.hpp"
+#include "foothold/sim/hexapod_simulation.hpp"
+#include "foothold/sim/simulation_params.hpp"
+
+namespace foothold {
+
+/// Which planner chooses the footholds.
+struct PlannerSpec {
+  enum class Kind { kNominal, kRandom, kHeuristic, kLearned };
+  Kind kind = Kind::kNominal;
+  /// The decision surface of kLearned (required for it).
+  std::shared_ptr<const DecisionSurface> surface;
+  SelectorParams selector;     ///< kLearned
+  RandomPlannerParams random;  ///< kRandom (its generator is seeded from the run seed)
+  HeuristicParams heuristic;   ///< kHeuristic
+  int nominal_window = 15;     ///< kNominal: cells per side of the labelled window
+};
+
+/// "nominal", "random", "heuristic", or the path of a decision-surface JSON
+/// file (loaded; kLearned). InputError for anything else.
+[[nodiscard]] PlannerSpec parsePlannerSpec(std::string_view text);
+/// "nominal", "random", "heuristic", "learned".
+[[nodiscard]] std::string_view toString(PlannerSpec::Kind kind) noexcept;
+
+/// Where the planner's terrain comes from.
+enum class MapSource {
+  kTruth,   ///< the terrain itself (the paper's experiments)
+  kSensor,  ///< the CAS elevation map built by the structured-light sensor on the trunk
+};
+/// "truth" / "sensor".
+[[nodiscard]] std::string_view toString(MapSource source) noexcept;
+/// Parses "truth" / "sensor"; InputError naming the text otherwise.
+[[nodiscard]] MapSource parseMapSource(std::string_view text);
+
+/// Everything a walk needs. Read-only during runWalk.
+struct WalkSetup {
+  HexapodModel model;
+  HeightGrid terrain;  ///< complete (no NaN), metres
+  GaitParams gait;
+  SimulationParams sim;
+  std::vector<PathSegment> path;  ///< at least one segment
+  PlannerSpec planner;
+  MapSource map_source = MapSource::kTruth;
+  StructuredLightSensorParams sensor;  ///< kSensor: the sensor on the trunk
+  ElevationMapParams map;  ///< kSensor: resolution and noise are set from the terrain and sensor
+  /// Start (x, y, yaw) [m, m, rad]; unset = defaultStart(terrain, model).
+  std::optional<Eigen::Vector3d> start;
+  /// Seed of the run; unset = drawn from std::random_device and the clock
+  /// (non-deterministic, as in the paper) and reported in the result.
+  std::optional<std::uint64_t> seed;
+  double trajectory_rate = 100.0;  ///< trajectory samples per second [Hz], > 0
+  bool record_trajectory = true;   ///< false: keep no trajectory (data collection)
+};
+
+/// Default start: level, facing +x, centred in y, 0.25 m in from the low-x
+/// edge (where the rocky scene's corridor starts), or farther in when the
+/// robot's footprint and the simulator's edge margin need it.
+[[nodiscard]] Eigen::Vector3d defaultStart(const HeightGrid& terrain, const HexapodModel& model,
+                                           const SimulationParams& sim);
+
+/// One stance phase of one foot.
+struct StanceRecord {
+  int leg = 0;
+  double start_time = 0.0;  ///< touch-down [s]
+  double end_time = 0.0;    ///< lift-off [s]
+  /// The planner's answer for the cell it landed on (K1..K4, Q; NaN when the
+  /// stance began without a search, e.g. the start posture).
+  TerrainCoefficients coefficients{
+      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  double q = std::numeric_limits<double>::quiet_NaN();
+  bool searched = false;       ///< the stance began with a foothold search
+  bool achievable = true;      ///< the search found an acceptable foothold
+  bool ground_contact = true;  ///< the swing found the ground (not max reach depth)
+  /// Planned foothold (terrain point) [m].
+  Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// First and last contact point of the foot in this stance [m] (NaN: never in contact).
+  Eigen::Vector3d first_contact =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d last_contact =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  double slip_distance = std::numeric_limits<double>::quiet_NaN();  ///< d [m]
+  /// |∫ v dt| of the foot's material point at the contact over the stance:
+  /// the part of d that is sliding, not rolling of the sphere [m].
+  double sliding_distance = 0.0;
+  Eigen::Vector3d sliding = Eigen::Vector3d::Zero();                  ///< ∫ v dt [m]
+  double intended_motion = std::numeric_limits<double>::quiet_NaN();  ///< |f| [m]
+  /// r = d / |f|; NaN when the foot never touched or |f| < 5 mm (a standing stance).
+  double slip = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// One trajectory sample (true state).
+struct TrajectorySample {
+  double time = 0.0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< trunk [m]
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;           ///< trunk [rad]
+  std::array<Eigen::Vector3d, kLegCount> feet{};       ///< foot centres [m]
+  std::array<bool, kLegCount> contact{};
+};
+
+/// Everything a walk measured.
+struct WalkResult {
+  std::uint64_t seed = 0;                                ///< the seed the run used (replay with it)
+  bool seeded = false;                                   ///< the seed was given, not drawn
+  SimulationStatus status = SimulationStatus::kRunning;  ///< kRunning: ended normally or timed out
+  bool completed = false;                                ///< the controller finished the whole path
+  bool timed_out = false;  ///< the walk exceeded the controller's duration bound
+  bool fell = false;
+  double fall_time = std::numeric_limits<double>::quiet_NaN();  ///< [s]
+  /// Horizontal path length of the trunk, sampled every 0.2 s (finer
+  /// sampling would add the gait's sway and vibration) [m].
+  double distance = 0.0;
+  double displacement = 0.0;           ///< straight-line horizontal start → end [m]
+  double final_heading = 0.0;          ///< true yaw at the end [rad]
+  double commanded_heading = 0.0;      ///< start yaw + the path's turns [rad]
+  double heading_error = 0.0;          ///< final − commanded, wrapped [rad]
+  double max_orientation_error = 0.0;  ///< max √(roll² + pitch²) [rad]
+  double mean_slip = std::numeric_limits<double>::quiet_NaN();  ///< over stances with a slip value
+  double total_slip = 0.0;                                      ///< sum of those slips
+  int slip_samples = 0;                                         ///< stances with a slip value
+  int steps_not_achievable = 0;
+  std::int64_t unreachable_targets = 0;    ///< control steps with a clamped stance-leg target
+  std::int64_t clamped_swing_targets = 0;  ///< control steps with a clamped swing-foot target
+  double sim_time = 0.0;                   ///< simulated [s]
+  double wall_time = 0.0;                  ///< [s]
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();  ///< x, y, yaw used
+  std::string planner;                              ///< planner name
+  std::vector<StanceRecord> stances;                ///< completed stances, in order of lift-off
+  std::vector<TrajectorySample> trajectory;
+};
+
+/// Runs one walk (see the header comment).
+[[nodiscard]] WalkResult runWalk(const WalkSetup& setup);
+
+/// Writes DIR/trajectory.csv, DIR/stances.csv and DIR/summary.json
+/// (docs/walk.md) atomically; `dir` must exist.
+void writeWalkResults(const WalkResult& result, const WalkSetup& setup,
+                      const std::filesystem::path& dir);
+
+}  // namespace foothold

@@ -1,0 +1,51 @@
+// Parameters of the physics simulation of a hexapod on a terrain.
+//
+// One struct with documented defaults (DESIGN.md §4 "Simulator",
+// docs/simulator.md). The robot itself — masses, lengths, servo gains and
+// torque limits, foot friction, the servo dead band and reference noise, the
+// IMU noise — comes from the HexapodModel; these are the engine's settings
+// and the rules that end a run.
+#pragma once
+
+#include <numbers>
+
+namespace foothold {
+
+/// Engine settings and run-ending rules of HexapodSimulation.
+struct SimulationParams {
+  double time_step = 0.001;    ///< fixed physics step [s], in (0, 0.01]
+  int solver_iterations = 20;  ///< QuickStep iterations, 1..1000
+  /// Use ODE's direct solver (dWorldStep, an exact LCP solution, several
+  /// times slower) instead of QuickStep: for checking how much of a measured
+  /// slip is the iterative solver's.
+  bool direct_solver = false;
+  double solver_relaxation = 1.3;  ///< QuickStep successive over-relaxation factor, (0, 2)
+  double erp = 0.2;                ///< global error reduction parameter [-], (0, 1]
+  double cfm = 1e-5;               ///< global constraint force mixing, ≥ 0
+  double contact_erp = 0.2;        ///< error reduction of foot contacts [-], (0, 1]
+  double contact_cfm = 1e-5;       ///< constraint force mixing of foot contacts, ≥ 0
+  int max_contacts_per_foot = 3;   ///< contact points per foot and step, 1..8
+  /// Period at which the servos take a new noisy reference [s] (a hobby
+  /// servo's 50 Hz PWM frame): the reference noise of the model is drawn
+  /// once per frame and joint. ≥ time_step.
+  double servo_frame_period = 0.02;
+  /// Roll or pitch beyond this ends the run as a fall [rad], in (0, π/2].
+  double fall_angle = 45.0 * std::numbers::pi / 180.0;
+  /// The trunk counts as touching the terrain when a point of its underside
+  /// is less than this above the terrain surface [m], ≥ 0.
+  double trunk_contact_tolerance = 0.0;
+  /// Spacing of the points sampled on the trunk's underside for the touch test [m], > 0.
+  double trunk_sample_spacing = 0.01;
+  /// The run ends ("left the terrain") when a foot or the trunk centre comes
+  /// closer than this to the height field's edge [m], ≥ 0.
+  double edge_margin = 0.02;
+  /// Speeds above these mean the simulation diverged (SimulationError)
+  /// [m/s] and [rad/s], > 0.
+  double max_linear_speed = 20.0;
+  double max_angular_speed = 500.0;
+
+  /// Throws InputError naming the first field out of range.
+  void validate() const;
+};
+
+}  // namespace foothold

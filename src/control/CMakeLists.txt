@@ -1,0 +1,12 @@
+set(control_sources trunk_pose.cpp gait_params.cpp walk_path.cpp foothold_provider.cpp
+    standing_pose.cpp walking_controller.cpp)
+set(control_depends foothold::robot foothold::features foothold::grid Eigen3::Eigen)
+# The adapter to the selection module's planners is built when that module is.
+if(TARGET foothold_selection)
+  list(APPEND control_sources planner_foothold_provider.cpp)
+  list(APPEND control_depends foothold::selection)
+endif()
+foothold_add_module(control
+  SOURCES ${control_sources}
+  DEPENDS ${control_depends}
+  PRIVATE_DEPENDS yaml-cpp)

@@ -1,0 +1,479 @@
+#include "foothold/experiments/walk_run.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <optional>
+#include <ostream>
+#include <random>
+#include <string>
+
+#include "foothold/control/planner_foothold_provider.hpp"
+#include "foothold/control/standing_pose.hpp"
+#include "foothold/control/trunk_pose.hpp"
+#include "foothold/control/walking_controller.hpp"
+#include "foothold/core/atomic_file.hpp"
+#include "foothold/core/error.hpp"
+#include "foothold/mapping/heightfield_raycaster.hpp"
+
+namespace foothold {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+// Stances whose intended foot motion is shorter than this (standing, not
+// walking: the start and end postures) get no slip ratio [m].
+constexpr double kMinIntendedMotion = 5e-3;
+// Sampling period of the trunk path whose length is the distance travelled [s].
+constexpr double kDistancePeriod = 0.2;
+
+std::uint64_t drawSeed() {
+  std::random_device device;
+  const auto clock = static_cast<std::uint64_t>(
+      std::chrono::high_resolution_clock::now().time_since_epoch().count());
+  return (static_cast<std::uint64_t>(device()) << 32) ^ device() ^ (clock * 0x9e3779b97f4a7c15ULL);
+}
+
+std::unique_ptr<FootholdPlanner> makePlanner(const PlannerSpec& spec, std::uint64_t seed) {
+  switch (spec.kind) {
+    case PlannerSpec::Kind::kNominal:
+      return std::make_unique<NominalPlanner>(spec.nominal_window);
+    case PlannerSpec::Kind::kRandom:
+      return std::make_unique<RandomPlanner>(spec.random, seed);
+    case PlannerSpec::Kind::kHeuristic:
+      return std::make_unique<HeuristicPlanner>(spec.heuristic);
+    case PlannerSpec::Kind::kLearned:
+      if (!spec.surface) throw InputError("planner: the learned planner needs a decision surface");
+      return std::make_unique<FootholdSelector>(spec.surface, spec.selector);
+  }
+  throw InputError("planner: unknown kind");
+}
+
+// The structured-light sensor on the trunk feeding the CAS elevation map,
+// and the map as the planner sees it: a world-aligned snapshot on the
+// terrain's geometry, refreshed lazily before the planner reads it.
+class SensorMapping {
+ public:
+  SensorMapping(const WalkSetup& setup, const Eigen::Vector2d& centre, std::uint64_t seed)
+      : raycaster_(setup.terrain),
+        sensor_(setup.sensor),
+        map_(mapParams(setup), centre, setup.terrain.geometry().origin),
+        snapshot_(setup.terrain.geometry()),
+        certainty_(setup.terrain.geometry(), 0.0),
+        rng_(seed) {}
+
+  /// Takes a frame when one is due (at the sensor's frame rate).
+  void update(double time, const Eigen::Isometry3d& trunk_pose) {
+    if (time + 1e-12 < next_frame_) return;
+    next_frame_ = time + sensor_.framePeriod();
+    sensor_.scan(raycaster_, trunk_pose, rng_, frame_);
+    map_.moveTo(trunk_pose.translation().head<2>());
+    map_.integrate(frame_.points, frame_.camera_position);
+    dirty_ = true;
+  }
+
+  /// Brings the snapshot up to date with the map.
+  void refresh() {
+    if (!dirty_) return;
+    map_.mergeKnownInto(snapshot_);
+    const auto in = snapshot_.certainty.values();
+    const auto out = certainty_.values();
+    for (std::size_t i = 0; i < in.size(); ++i)
+      out[i] = in[i];
+    dirty_ = false;
+  }
+
+  [[nodiscard]] const HeightGrid& height() const noexcept { return snapshot_.height; }
+  [[nodiscard]] const Grid<double>& certainty() const noexcept { return certainty_; }
+  [[nodiscard]] const Grid<std::uint8_t>& inferred() const noexcept { return snapshot_.inferred; }
+
+ private:
+  static ElevationMapParams mapParams(const WalkSetup& setup) {
+    ElevationMapParams p = setup.map;
+    p.resolution = setup.terrain.resolution();
+    p.sensor_noise = setup.sensor.noise;
+    return p;
+  }
+
+  HeightfieldRaycaster raycaster_;
+  StructuredLightSensor sensor_;
+  ElevationMap map_;
+  MapSnapshot snapshot_;
+  Grid<double> certainty_;
+  SensorFrame frame_;
+  std::mt19937_64 rng_;
+  double next_frame_ = 0.0;
+  bool dirty_ = false;
+};
+
+// Refreshes the sensor map before the planner reads it.
+class MappedProvider final : public FootholdProvider {
+ public:
+  MappedProvider(FootholdProvider& inner, SensorMapping& mapping)
+      : inner_(&inner), mapping_(&mapping) {}
+  [[nodiscard]] std::string_view name() const noexcept override { return inner_->name(); }
+  ProvidedFoothold choose(const FootholdRequest& request) override {
+    mapping_->refresh();
+    return inner_->choose(request);
+  }
+  [[nodiscard]] double terrainHeight(const Eigen::Vector2d& xy) const override {
+    mapping_->refresh();
+    return inner_->terrainHeight(xy);
+  }
+
+ private:
+  FootholdProvider* inner_;
+  SensorMapping* mapping_;
+};
+
+void validateSetup(const WalkSetup& setup) {
+  if (setup.path.empty()) throw InputError("walk: the path has no segment");
+  if (!(std::isfinite(setup.trajectory_rate) && setup.trajectory_rate > 0.0)) {
+    throw InputError("walk: trajectory_rate must be > 0");
+  }
+  setup.gait.validate();
+  setup.sim.validate();
+  if (setup.start && !setup.start->allFinite()) throw InputError("walk: start must be finite");
+}
+
+}  // namespace
+
+std::string_view toString(PlannerSpec::Kind kind) noexcept {
+  switch (kind) {
+    case PlannerSpec::Kind::kNominal:
+      return "nominal";
+    case PlannerSpec::Kind::kRandom:
+      return "random";
+    case PlannerSpec::Kind::kHeuristic:
+      return "heuristic";
+    case PlannerSpec::Kind::kLearned:
+      return "learned";
+  }
+  return "?";
+}
+
+PlannerSpec parsePlannerSpec(std::string_view text) {
+  PlannerSpec spec;
+  if (text == "nominal") {
+    spec.kind = PlannerSpec::Kind::kNominal;
+  } else if (text == "random") {
+    spec.kind = PlannerSpec::Kind::kRandom;
+  } else if (text == "heuristic") {
+    spec.kind = PlannerSpec::Kind::kHeuristic;
+  } else {
+    const std::filesystem::path path{std::string(text)};
+    if (path.extension() != ".json") {
+      throw InputError("planner: '" + std::string(text) +
+                       "' is not nominal, random, heuristic or a decision-surface .json file");
+    }
+    spec.kind = PlannerSpec::Kind::kLearned;
+    spec.surface = std::make_shared<const DecisionSurface>(DecisionSurface::load(path));
+  }
+  return spec;
+}
+
+std::string_view toString(MapSource source) noexcept {
+  return source == MapSource::kTruth ? "truth" : "sensor";
+}
+
+MapSource parseMapSource(std::string_view text) {
+  if (text == "truth") return MapSource::kTruth;
+  if (text == "sensor") return MapSource::kSensor;
+  throw InputError("map-source: '" + std::string(text) + "' is not one of truth, sensor");
+}
+
+Eigen::Vector3d defaultStart(const HeightGrid& terrain, const HexapodModel& model,
+                             const SimulationParams& sim) {
+  double reach = 0.0;  // farthest foot from the trunk centre, plus the foot
+  for (const Eigen::Vector2d& foot : model.stance().feet)
+    reach = std::max(reach, foot.norm());
+  reach += model.leg().foot.radius;
+  const GridGeometry& g = terrain.geometry();
+  // 0.25 m is where the rocky scene's corridor starts; a larger robot starts
+  // as far in as its footprint and the edge margin need.
+  const double x = g.origin.x() + std::max(0.25, reach + sim.edge_margin + 0.03);
+  const double y = g.origin.y() + 0.5 * (g.rows - 1) * g.resolution;
+  return {x, y, 0.0};
+}
+
+WalkResult runWalk(const WalkSetup& setup) {
+  validateSetup(setup);
+  const auto wall_start = std::chrono::steady_clock::now();
+  WalkResult result;
+  result.seeded = setup.seed.has_value();
+  result.seed = setup.seed.value_or(drawSeed());
+  const HexapodModel& model = setup.model;
+
+  HexapodSimulation sim(model, setup.terrain, setup.sim, result.seed);
+  result.start = setup.start.value_or(defaultStart(setup.terrain, model, setup.sim));
+  const double trunk_height = setup.gait.trunk_height.value_or(model.stance().trunk_height);
+  const StandingPose standing = standingPose(
+      model, [&sim](const Eigen::Vector2d& xy) { return sim.surfaceHeight(xy); },
+      result.start.head<2>(), result.start.z(), trunk_height, 0.0005);
+  sim.place(standing.trunk_pose, standing.joints);
+
+  // Planner and the map it reads.
+  std::unique_ptr<FootholdPlanner> planner =
+      makePlanner(setup.planner, result.seed ^ 0x5851f42d4c957f2dULL);
+  std::optional<SensorMapping> mapping;
+  const HeightGrid* map = &setup.terrain;
+  const Grid<double>* certainty = nullptr;
+  const Grid<std::uint8_t>* inferred = nullptr;
+  if (setup.map_source == MapSource::kSensor) {
+    mapping.emplace(setup, result.start.head<2>(), result.seed ^ 0xda942042e4dd58b5ULL);
+    map = &mapping->height();
+    certainty = &mapping->certainty();
+    inferred = &mapping->inferred();
+  }
+  PlannerFootholdProvider planner_provider(model, *planner, *map, certainty, inferred);
+  std::optional<MappedProvider> mapped;
+  FootholdProvider* provider = &planner_provider;
+  if (mapping) provider = &mapped.emplace(planner_provider, *mapping);
+  result.planner = std::string(planner->name());
+
+  WalkingController controller(model, setup.gait, planBodySteps(setup.path, setup.gait), *provider);
+  controller.start(sim.sensors());
+  if (mapping) mapping->update(sim.time(), sim.truth().trunk_pose);
+
+  // Every leg starts in a stance that began without a search.
+  std::array<std::optional<StanceRecord>, kLegCount> open{};
+  auto trackContact = [&sim](StanceRecord& record) {
+    const SimulationTruth& t = sim.truth();
+    const auto l = static_cast<std::size_t>(record.leg);
+    if (!t.foot_contact[l]) return;
+    record.sliding += t.contact_slip_velocity[l] * sim.params().time_step;
+    if (!record.first_contact.allFinite()) record.first_contact = t.contact_point[l];
+    record.last_contact = t.contact_point[l];
+  };
+  for (int l = 0; l < kLegCount; ++l) {
+    StanceRecord record;
+    record.leg = l;
+    record.target = standing.footholds[static_cast<std::size_t>(l)];
+    open[static_cast<std::size_t>(l)] = record;
+  }
+
+  const double dt = setup.sim.time_step;
+  const auto sample_every = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(1.0 / (setup.trajectory_rate * dt))));
+  const Eigen::Vector2d start_xy = sim.truth().trunk_pose.translation().head<2>();
+  Eigen::Vector2d last_xy = start_xy;
+  // The distance travelled is the trunk's path length sampled every
+  // kDistancePeriod: finer sampling would add the gait's sway and vibration.
+  const auto distance_every =
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(kDistancePeriod / dt)));
+  auto addDistance = [&]() {
+    const Eigen::Vector2d xy = sim.truth().trunk_pose.translation().head<2>();
+    result.distance += (xy - last_xy).norm();
+    last_xy = xy;
+  };
+  auto sample = [&]() {
+    const SimulationTruth& t = sim.truth();
+    if (!setup.record_trajectory) return;
+    TrajectorySample s;
+    s.time = t.time;
+    s.position = t.trunk_pose.translation();
+    s.roll = t.roll;
+    s.pitch = t.pitch;
+    s.yaw = t.yaw;
+    s.feet = t.foot_centre;
+    s.contact = t.foot_contact;
+    result.trajectory.push_back(s);
+  };
+  if (setup.record_trajectory) {
+    result.trajectory.reserve(
+        static_cast<std::size_t>(controller.durationBound() * setup.trajectory_rate) / 2 + 16);
+  }
+  sample();
+
+  const double time_limit = controller.durationBound();
+  while (true) {
+    if (controller.finished()) {
+      result.completed = true;
+      break;
+    }
+    if (sim.time() > time_limit) {
+      result.timed_out = true;
+      break;
+    }
+    const RobotCommand& command = controller.update(sim.sensors());
+    for (const GaitEvent& event : controller.events()) {
+      const auto l = static_cast<std::size_t>(event.leg);
+      if (event.kind == GaitEvent::Kind::kLiftOff && open[l]) {
+        StanceRecord record = *open[l];
+        open[l].reset();
+        record.end_time = event.time;
+        record.intended_motion = event.intended_motion;
+        record.sliding_distance = record.sliding.norm();
+        if (record.first_contact.allFinite() && record.last_contact.allFinite()) {
+          record.slip_distance = (record.last_contact - record.first_contact).norm();
+          if (record.intended_motion >= kMinIntendedMotion) {
+            record.slip = record.slip_distance / record.intended_motion;
+          }
+        }
+        result.stances.push_back(record);
+      } else if (event.kind == GaitEvent::Kind::kTouchDown) {
+        StanceRecord record;
+        record.leg = event.leg;
+        record.start_time = event.time;
+        record.coefficients = event.foothold.coefficients;
+        record.q = event.foothold.q;
+        record.searched = true;
+        record.achievable = event.achievable;
+        record.ground_contact = event.ground_contact;
+        record.target = event.target;
+        trackContact(record);
+        open[l] = record;
+      }
+    }
+    sim.step(command);
+    for (auto& record : open) {
+      if (record) trackContact(*record);
+    }
+    const SimulationTruth& t = sim.truth();
+    result.max_orientation_error =
+        std::max(result.max_orientation_error, std::hypot(t.roll, t.pitch));
+    if (sim.steps() % sample_every == 0) sample();
+    if (sim.steps() % distance_every == 0) addDistance();
+    if (mapping) mapping->update(sim.time(), t.trunk_pose);
+    if (sim.status() != SimulationStatus::kRunning) {
+      result.status = sim.status();
+      if (isFall(sim.status())) {
+        result.fell = true;
+        result.fall_time = sim.time();
+      }
+      break;
+    }
+  }
+  if (sim.steps() % sample_every != 0) sample();
+  if (sim.steps() % distance_every != 0) addDistance();
+
+  const SimulationTruth& end = sim.truth();
+  result.sim_time = sim.time();
+  result.displacement = (end.trunk_pose.translation().head<2>() - start_xy).norm();
+  result.final_heading = end.yaw;
+  result.commanded_heading = controller.finalCommandedHeading();
+  result.heading_error = wrapAngle(result.final_heading - result.commanded_heading);
+  result.steps_not_achievable = controller.stepsNotAchievable();
+  result.unreachable_targets = controller.unreachableTargets();
+  result.clamped_swing_targets = controller.clampedSwingTargets();
+  for (const StanceRecord& r : result.stances) {
+    if (std::isfinite(r.slip)) {
+      result.total_slip += r.slip;
+      ++result.slip_samples;
+    }
+  }
+  result.mean_slip = result.slip_samples > 0 ? result.total_slip / result.slip_samples : kNaN;
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+namespace {
+
+// Numbers in CSV: shortest round-trip form; NaN as "nan".
+void writeNumber(std::ostream& out, double v) {
+  if (std::isnan(v)) {
+    out << "nan";
+  } else {
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    out.write(buffer, end - buffer);
+  }
+}
+
+nlohmann::json numberOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+std::string endReason(const WalkResult& r) {
+  if (r.completed) return "completed";
+  if (r.timed_out) return "timed out";
+  return std::string(toString(r.status));
+}
+
+}  // namespace
+
+void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
+                      const std::filesystem::path& dir) {
+  writeFileAtomically(dir / "trajectory.csv", [&r](std::ostream& out) {
+    out << "time,x,y,z,roll,pitch,yaw";
+    for (int l = 0; l < kLegCount; ++l) {
+      const std::string n(legName(l));
+      out << ',' << n << "_x," << n << "_y," << n << "_z," << n << "_contact";
+    }
+    out << '\n';
+    for (const TrajectorySample& s : r.trajectory) {
+      writeNumber(out, s.time);
+      for (double v : {s.position.x(), s.position.y(), s.position.z(), s.roll, s.pitch, s.yaw}) {
+        out << ',';
+        writeNumber(out, v);
+      }
+      for (int l = 0; l < kLegCount; ++l) {
+        const auto ls = static_cast<std::size_t>(l);
+        for (int k = 0; k < 3; ++k) {
+          out << ',';
+          writeNumber(out, s.feet[ls][k]);
+        }
+        out << ',' << (s.contact[ls] ? 1 : 0);
+      }
+      out << '\n';
+    }
+  });
+  writeFileAtomically(dir / "stances.csv", [&r](std::ostream& out) {
+    out << "leg,start_time,end_time,K1,K2,K3,K4,Q,searched,achievable,ground_contact,"
+           "target_x,target_y,target_z,slip_distance,sliding_distance,intended_motion,slip\n";
+    for (const StanceRecord& s : r.stances) {
+      out << legName(s.leg);
+      for (double v : {s.start_time, s.end_time, s.coefficients.k1, s.coefficients.k2,
+                       s.coefficients.k3, s.coefficients.k4, s.q}) {
+        out << ',';
+        writeNumber(out, v);
+      }
+      out << ',' << (s.searched ? 1 : 0) << ',' << (s.achievable ? 1 : 0) << ','
+          << (s.ground_contact ? 1 : 0);
+      for (double v : {s.target.x(), s.target.y(), s.target.z(), s.slip_distance,
+                       s.sliding_distance, s.intended_motion, s.slip}) {
+        out << ',';
+        writeNumber(out, v);
+      }
+      out << '\n';
+    }
+  });
+  nlohmann::json j;
+  j["fell"] = r.fell;
+  j["fall_time_s"] = numberOrNull(r.fall_time);
+  j["end"] = endReason(r);
+  j["completed"] = r.completed;
+  j["timed_out"] = r.timed_out;
+  j["distance_m"] = r.distance;
+  j["displacement_m"] = r.displacement;
+  j["heading_error_deg"] = r.heading_error * kRadToDeg;
+  j["final_heading_deg"] = r.final_heading * kRadToDeg;
+  j["commanded_heading_deg"] = r.commanded_heading * kRadToDeg;
+  j["max_orientation_error_deg"] = r.max_orientation_error * kRadToDeg;
+  j["mean_slip"] = numberOrNull(r.mean_slip);
+  j["total_slip"] = r.total_slip;
+  j["stances"] = r.stances.size();
+  j["slip_samples"] = r.slip_samples;
+  j["steps_not_achievable"] = r.steps_not_achievable;
+  j["unreachable_stance_targets"] = r.unreachable_targets;
+  j["clamped_swing_targets"] = r.clamped_swing_targets;
+  j["sim_time_s"] = r.sim_time;
+  j["wall_time_s"] = r.wall_time;
+  j["real_time_factor"] = r.wall_time > 0.0 ? r.sim_time / r.wall_time : 0.0;
+  j["seed"] = r.seed;
+  j["seeded"] = r.seeded;
+  j["planner"] = r.planner;
+  j["map_source"] = std::string(toString(setup.map_source));
+  j["select_at"] = std::string(toString(setup.gait.select_at));
+  j["robot"] = setup.model.name();
+  j["start"] = {{"x", r.start.x()}, {"y", r.start.y()}, {"yaw_deg", r.start.z() * kRadToDeg}};
+  writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
+}
+
+}  // namespace foothold

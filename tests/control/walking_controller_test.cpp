@@ -1,0 +1,381 @@
+// The walking controller against a kinematic robot (perfect servos, trunk
+// where commanded): gait sequencing, path following, the touch-down search
+// for ground, the foothold search with trunk-height changes, and the two
+// foothold timings.
+#include "foothold/control/walking_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "control/kinematic_robot.hpp"
+#include "foothold/control/foothold_provider.hpp"
+#include "foothold/control/standing_pose.hpp"
+#include "foothold/control/trunk_pose.hpp"
+#include "foothold/core/error.hpp"
+
+namespace foothold {
+namespace {
+
+using test::Ground;
+using test::KinematicRobot;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+Ground flatGround() {
+  return [](const Eigen::Vector2d&) { return 0.0; };
+}
+
+// A provider over an analytic ground: the nominal foothold, accepted when
+// `accept` says so and the leg reaches it; records every request.
+class TestProvider final : public FootholdProvider {
+ public:
+  TestProvider(const HexapodModel& model, Ground ground)
+      : model_(&model), ground_(std::move(ground)) {}
+  [[nodiscard]] std::string_view name() const noexcept override { return "test"; }
+  ProvidedFoothold choose(const FootholdRequest& request) override {
+    requests.push_back(request);
+    request_times.push_back(now);
+    ProvidedFoothold answer;
+    const Eigen::Vector3d p(request.nominal_xy.x(), request.nominal_xy.y(),
+                            map_height(request.nominal_xy));
+    if (accept && !accept(request)) return answer;
+    if (!isFootholdReachableForRequest(*model_, request, p)) return answer;
+    answer.found = true;
+    answer.position = p + offset;
+    answer.q = 0.5;
+    return answer;
+  }
+  [[nodiscard]] double terrainHeight(const Eigen::Vector2d& xy) const override {
+    return map_height(xy);
+  }
+
+  std::function<bool(const FootholdRequest&)> accept;  // unset: accept all
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();    // added to the answer
+  std::vector<FootholdRequest> requests;
+  std::vector<double> request_times;
+  double now = 0.0;
+  // What the provider believes the terrain is (may differ from the ground).
+  Ground map_height = [](const Eigen::Vector2d&) { return 0.0; };
+
+ private:
+  const HexapodModel* model_;
+  Ground ground_;
+};
+
+struct WalkLog {
+  std::unique_ptr<WalkingController> controller;
+  std::vector<GaitEvent> events;
+  bool finished = false;
+  double time = 0.0;
+  double max_trunk_z = -1.0;  // highest commanded trunk origin [m]
+};
+
+// Runs the controller on a kinematic robot standing at (0.5, 0.5), facing +x.
+WalkLog walk(const HexapodModel& model, const GaitParams& gait, const std::vector<BodyStep>& plan,
+             TestProvider& provider, const Ground& ground,
+             const std::function<void(const RobotSensors&)>& watch = {}) {
+  KinematicRobot robot(model, ground);
+  const StandingPose start = standingPose(model, ground, {0.5, 0.5}, 0.0, 0.04, 0.0);
+  WalkLog log;
+  log.controller = std::make_unique<WalkingController>(model, gait, plan, provider);
+  WalkingController* controller = log.controller.get();
+  controller->start(robot.set(start.trunk_pose, start.joints));
+  const double limit = controller->durationBound();
+  while (!controller->finished() && robot.sensors().time < limit) {
+    provider.now = robot.sensors().time;
+    const RobotCommand& command = controller->update(robot.sensors());
+    for (const GaitEvent& e : controller->events())
+      log.events.push_back(e);
+    robot.step(*controller, command);
+    log.max_trunk_z = std::max(log.max_trunk_z, controller->commandedTrunkPose().translation().z());
+    if (watch) watch(robot.sensors());
+  }
+  log.finished = controller->finished();
+  log.time = robot.sensors().time;
+  return log;
+}
+
+std::vector<BodyStep> forward(double distance, const GaitParams& gait) {
+  return planBodySteps({{PathSegment::Kind::kForward, distance}}, gait);
+}
+
+TEST(WalkingControllerTest, WalksThePathOnFlatGround) {
+  const HexapodModel model;
+  const GaitParams gait;
+  TestProvider provider(model, flatGround());
+  const WalkLog log = walk(model, gait, forward(0.2, gait), provider, flatGround());
+  const WalkingController* controller = log.controller.get();
+  ASSERT_TRUE(log.finished);
+  // With a perfect robot the trunk ends exactly where the path says.
+  const Eigen::Vector3d end = controller->commandedTrunkPose().translation();
+  EXPECT_NEAR(end.x(), 0.7, 1e-9);
+  EXPECT_NEAR(end.y(), 0.5, 1e-9);
+  EXPECT_NEAR(end.z(), model.trunkOriginHeight(0.04), 1e-3);
+  EXPECT_EQ(controller->stepsNotAchievable(), 0);
+  EXPECT_EQ(controller->unreachableTargets(), 0);
+  // 5 body steps + preparatory + closing half-cycle.
+  EXPECT_EQ(controller->halfCyclesDone(), 7);
+  EXPECT_EQ(controller->halfCycleCount(), 7);
+}
+
+TEST(WalkingControllerTest, TripodsAlternateAndEveryLiftOffIsFollowedByATouchDown) {
+  const HexapodModel model;
+  const GaitParams gait;
+  TestProvider provider(model, flatGround());
+  const WalkLog log = walk(model, gait, forward(0.2, gait), provider, flatGround());
+  ASSERT_TRUE(log.finished);
+  std::array<int, kLegCount> lift_offs{};
+  std::array<bool, kLegCount> airborne{};
+  int last_group = -1;
+  for (const GaitEvent& e : log.events) {
+    const auto l = static_cast<std::size_t>(e.leg);
+    if (e.kind == GaitEvent::Kind::kLiftOff) {
+      EXPECT_FALSE(airborne[l]);
+      airborne[l] = true;
+      ++lift_offs[l];
+      // No leg of the other tripod may be in the air at the same time.
+      const int group = tripodGroupOf(e.leg);
+      for (int other : kTripodGroups[static_cast<std::size_t>(1 - group)]) {
+        EXPECT_FALSE(airborne[static_cast<std::size_t>(other)])
+            << "legs " << e.leg << ", " << other;
+      }
+      if (last_group >= 0 && group != last_group) {
+        // A new half-cycle starts only when the previous tripod is down.
+        for (int previous : kTripodGroups[static_cast<std::size_t>(last_group)]) {
+          EXPECT_FALSE(airborne[static_cast<std::size_t>(previous)]);
+        }
+      }
+      last_group = group;
+    } else {
+      EXPECT_TRUE(airborne[l]);
+      airborne[l] = false;
+      EXPECT_TRUE(e.ground_contact);
+      EXPECT_TRUE(e.achievable);
+      EXPECT_TRUE(e.foothold.found);
+    }
+  }
+  for (int l = 0; l < kLegCount; ++l) {
+    EXPECT_FALSE(airborne[static_cast<std::size_t>(l)]);
+    // 7 half-cycles: tripod 1 swings in 4 of them, tripod 0 in 3.
+    EXPECT_EQ(lift_offs[static_cast<std::size_t>(l)], tripodGroupOf(l) == 1 ? 4 : 3);
+  }
+}
+
+TEST(WalkingControllerTest, IntendedStanceMotionIsOneBodyStep) {
+  const HexapodModel model;
+  const GaitParams gait;
+  TestProvider provider(model, flatGround());
+  const WalkLog log = walk(model, gait, forward(0.2, gait), provider, flatGround());
+  // Stances that carried the trunk through a full body step (0.04 m) —
+  // those between the first and the last lift-off of the walking phase.
+  int full = 0;
+  for (const GaitEvent& e : log.events) {
+    if (e.kind != GaitEvent::Kind::kLiftOff) continue;
+    ASSERT_TRUE(std::isfinite(e.intended_motion));
+    if (e.intended_motion > 0.02) {
+      EXPECT_NEAR(e.intended_motion, gait.step_length, 2e-3);
+      ++full;
+    }
+  }
+  EXPECT_GE(full, 12);
+}
+
+TEST(WalkingControllerTest, TurnsAndSidestepsByTheCommandedAmounts) {
+  const HexapodModel model;
+  const GaitParams gait;
+  TestProvider provider(model, flatGround());
+  const std::vector<PathSegment> path = {{PathSegment::Kind::kLateral, 0.06},
+                                         {PathSegment::Kind::kTurn, 45.0 * kDeg}};
+  const WalkLog log = walk(model, gait, planBodySteps(path, gait), provider, flatGround());
+  const WalkingController* controller = log.controller.get();
+  ASSERT_TRUE(log.finished);
+  const Eigen::Isometry3d& pose = controller->commandedTrunkPose();
+  EXPECT_NEAR(pose.translation().x(), 0.5, 1e-9);
+  EXPECT_NEAR(pose.translation().y(), 0.56, 1e-9);
+  EXPECT_NEAR(rollPitchYaw(pose.linear()).yaw, 45.0 * kDeg, 1e-9);
+  EXPECT_NEAR(controller->finalCommandedHeading(), 45.0 * kDeg, 1e-12);
+}
+
+TEST(WalkingControllerTest, SwingFootSearchesDownForLowerGround) {
+  const HexapodModel model;
+  const GaitParams gait;
+  // The map says flat; the real ground ahead of x = 0.62 is 2 cm lower.
+  const Ground ground = [](const Eigen::Vector2d& xy) { return xy.x() > 0.62 ? -0.02 : 0.0; };
+  TestProvider provider(model, ground);
+  double lowest = 1.0;
+  const WalkLog log =
+      walk(model, gait, forward(0.08, gait), provider, ground, [&lowest](const RobotSensors& s) {
+        for (const Eigen::Vector3d& foot : s.foot_position) {
+          if (foot.x() > 0.63) lowest = std::min(lowest, foot.z());
+        }
+      });
+  ASSERT_TRUE(log.finished);
+  // The feet went down to the real ground (pressed by press_depth at most).
+  EXPECT_NEAR(lowest, -0.02 + model.leg().foot.radius, gait.press_depth + 1e-3);
+  int low = 0;
+  for (const GaitEvent& e : log.events) {
+    if (e.kind != GaitEvent::Kind::kTouchDown) continue;
+    EXPECT_TRUE(e.ground_contact);
+    if (e.target.x() > 0.625) ++low;
+  }
+  EXPECT_GE(low, 2);  // the front legs stepped down
+}
+
+TEST(WalkingControllerTest, SearchEndsAtTheMaximumReachDepth) {
+  const HexapodModel model;
+  const GaitParams gait;
+  // A pit far deeper than max_reach_depth just ahead of the front feet.
+  const Ground ground = [](const Eigen::Vector2d& xy) { return xy.x() > 0.645 ? -0.3 : 0.0; };
+  TestProvider provider(model, ground);
+  const WalkLog log = walk(model, gait, forward(0.04, gait), provider, ground);
+  ASSERT_TRUE(log.finished);
+  int no_contact = 0;
+  for (const GaitEvent& e : log.events) {
+    if (e.kind == GaitEvent::Kind::kTouchDown && !e.ground_contact) ++no_contact;
+  }
+  EXPECT_GE(no_contact, 1);
+}
+
+TEST(WalkingControllerTest, NoAcceptableFootholdIsReportedAndTheNominalOneUsed) {
+  const HexapodModel model;
+  const GaitParams gait;
+  TestProvider provider(model, flatGround());
+  provider.accept = [](const FootholdRequest&) { return false; };
+  const WalkLog log = walk(model, gait, forward(0.08, gait), provider, flatGround());
+  const WalkingController* controller = log.controller.get();
+  ASSERT_TRUE(log.finished);
+  int touchdowns = 0;
+  for (const GaitEvent& e : log.events) {
+    if (e.kind != GaitEvent::Kind::kTouchDown) continue;
+    ++touchdowns;
+    EXPECT_FALSE(e.achievable);
+    EXPECT_TRUE(e.ground_contact);
+  }
+  EXPECT_EQ(controller->stepsNotAchievable(), touchdowns);
+  EXPECT_EQ(controller->commandedTrunkHeight(), 0.04);  // nothing helped: unchanged
+  // Every candidate trunk height was tried before giving up.
+  EXPECT_GT(provider.requests.size(), static_cast<std::size_t>(3 * touchdowns));
+}
+
+TEST(WalkingControllerTest, RaisesTheTrunkWhenOnlyAHigherTrunkFindsFootholds) {
+  const HexapodModel model;
+  const GaitParams gait;
+  TestProvider provider(model, flatGround());
+  // Footholds are acceptable only with the trunk at 6 cm clearance or more.
+  const double needed = model.trunkOriginHeight(0.06) - 1e-9;
+  provider.accept = [needed](const FootholdRequest& r) {
+    return r.trunk_at_touchdown.translation().z() >= needed;
+  };
+  const WalkLog log = walk(model, gait, forward(0.08, gait), provider, flatGround());
+  const WalkingController* controller = log.controller.get();
+  ASSERT_TRUE(log.finished);
+  EXPECT_EQ(controller->stepsNotAchievable(), 0);
+  EXPECT_NEAR(controller->commandedTrunkHeight(), 0.06, 1e-12);
+  EXPECT_NEAR(controller->commandedTrunkPose().translation().z(), model.trunkOriginHeight(0.06),
+              2e-3);
+}
+
+TEST(WalkingControllerTest, MovesTheFootToTheChosenFootholdAfterTheSwing) {
+  const HexapodModel model;
+  const GaitParams gait;
+  TestProvider provider(model, flatGround());
+  provider.offset = Eigen::Vector3d(0.02, -0.015, 0.0);  // the "best" cell is off-nominal
+  const WalkLog log = walk(model, gait, forward(0.08, gait), provider, flatGround());
+  ASSERT_TRUE(log.finished);
+  std::size_t request = 0;
+  for (const GaitEvent& e : log.events) {
+    if (e.kind != GaitEvent::Kind::kTouchDown) continue;
+    // The foot went to the provider's point, not to the nominal one.
+    EXPECT_NEAR(e.target.x(), e.foothold.position.x(), 1e-9);
+    EXPECT_NEAR(e.target.y(), e.foothold.position.y(), 1e-9);
+    ++request;
+  }
+  EXPECT_GT(request, 0u);
+}
+
+TEST(WalkingControllerTest, EndOfSwingTimingSearchesAfterTheTransfer) {
+  const HexapodModel model;
+  GaitParams gait;
+  gait.select_at = FootholdTiming::kEndOfSwing;
+  TestProvider provider(model, flatGround());
+  const WalkLog log = walk(model, gait, forward(0.04, gait), provider, flatGround());
+  ASSERT_TRUE(log.finished);
+  // The first search happens at the end of the first transfer.
+  ASSERT_FALSE(provider.request_times.empty());
+  EXPECT_NEAR(provider.request_times.front(), gait.stand_time + 0.5 * gait.cycle_time, 0.005);
+}
+
+TEST(WalkingControllerTest, BeforeSwingTimingSearchesFirstAndClearsTheMappedTerrain) {
+  const HexapodModel model;
+  GaitParams gait;
+  gait.select_at = FootholdTiming::kBeforeSwing;
+  // A 1.5 cm ridge across the path of the feet, known to the map but not
+  // to the ground (so the feet are never stopped by it).
+  TestProvider provider(model, flatGround());
+  provider.map_height = [](const Eigen::Vector2d& xy) {
+    return std::abs(xy.x() - 0.655) < 0.005 ? 0.015 : 0.0;
+  };
+  double max_z = -1.0;
+  const WalkLog log = walk(model, gait, forward(0.04, gait), provider, flatGround(),
+                           [&max_z](const RobotSensors& s) {
+                             for (const Eigen::Vector3d& foot : s.foot_position) {
+                               if (std::abs(foot.x() - 0.655) < 0.005)
+                                 max_z = std::max(max_z, foot.z());
+                             }
+                           });
+  ASSERT_TRUE(log.finished);
+  ASSERT_FALSE(provider.request_times.empty());
+  EXPECT_NEAR(provider.request_times.front(), gait.stand_time, 0.005);
+  // Feet crossing the ridge pass above it with the foot sphere.
+  EXPECT_GT(max_z, 0.015 + model.leg().foot.radius);
+}
+
+TEST(WalkingControllerTest, OptionallyKeepsTheTrunkClearOfTheTerrainUnderIt) {
+  const HexapodModel model;
+  GaitParams gait;
+  gait.trunk_terrain_clearance = 0.01;
+  // A 6 cm block under the trunk's path, between the feet; the feet never touch it.
+  TestProvider provider(model, flatGround());
+  provider.map_height = [](const Eigen::Vector2d& xy) {
+    return std::abs(xy.x() - 0.56) < 0.02 && std::abs(xy.y() - 0.5) < 0.02 ? 0.06 : 0.0;
+  };
+  const WalkLog log = walk(model, gait, forward(0.12, gait), provider, flatGround());
+  ASSERT_TRUE(log.finished);
+  // The trunk rose over the block: underside ≥ block + clearance while over it.
+  const double needed = 0.06 + 0.01 + 0.5 * model.trunk().size.z();
+  EXPECT_GE(log.max_trunk_z, needed - 1e-9);
+  gait.trunk_terrain_clearance = 0.0;
+  const WalkLog plain = walk(model, gait, forward(0.12, gait), provider, flatGround());
+  EXPECT_LT(plain.max_trunk_z, model.trunkOriginHeight(0.04) + 1e-3);
+}
+
+TEST(WalkingControllerTest, StandsStillForAnEmptyPlan) {
+  const HexapodModel model;
+  const GaitParams gait;
+  TestProvider provider(model, flatGround());
+  const WalkLog log = walk(model, gait, {}, provider, flatGround());
+  EXPECT_TRUE(log.finished);
+  EXPECT_TRUE(log.events.empty());
+  EXPECT_NEAR(log.time, 2.0 * gait.stand_time, 0.01);
+}
+
+TEST(WalkingControllerTest, RejectsBadUse) {
+  const HexapodModel model;
+  GaitParams gait;
+  TestProvider provider(model, flatGround());
+  WalkingController controller(model, gait, {}, provider);
+  EXPECT_THROW((void)controller.update(RobotSensors{}), std::logic_error);
+  gait.trunk_height = 0.2;  // above the robot's maximum
+  EXPECT_THROW(WalkingController(model, gait, {}, provider), InputError);
+  EXPECT_THROW(WalkingController(model, GaitParams{}, {{std::nan(""), 0.0, 0.0}}, provider),
+               InputError);
+}
+
+}  // namespace
+}  // namespace foothold

@@ -1,0 +1,107 @@
+// End-to-end tests of `foothold walk`: the built tool is run as a user would
+// run it; its files are read back.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "foothold/grid/map_io.hpp"
+#include "foothold/terrain/terrain_generator.hpp"
+
+namespace foothold {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+RunResult runCli(const std::string& arguments) {
+  const std::string command = std::string(FOOTHOLD_CLI_PATH) + " " + arguments + " 2>&1";
+  RunResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+    result.output += buffer.data();
+  }
+  const int status = pclose(pipe);
+  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  return result;
+}
+
+class WalkCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("foothold_walk_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(WalkCommand, WalksAGeneratedTerrainAndWritesItsResults) {
+  const fs::path out = dir_ / "run";
+  const RunResult run =
+      runCli("walk --kind flat --seed 4 --path \"forward 0.08; turn 10\" --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("completed"), std::string::npos) << run.output;
+  ASSERT_TRUE(fs::exists(out / "trajectory.csv"));
+  ASSERT_TRUE(fs::exists(out / "stances.csv"));
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["seed"].get<std::uint64_t>(), 4u);
+  EXPECT_EQ(j["fell"], false);
+  EXPECT_EQ(j["end"], "completed");
+  EXPECT_NEAR(j["commanded_heading_deg"].get<double>(), 10.0, 1e-9);
+}
+
+TEST_F(WalkCommand, WalksATerrainFileFromAGivenStart) {
+  TerrainRequest request;
+  request.kind = TerrainKind::kFlat;
+  request.size = Eigen::Vector2d(0.8, 0.8);
+  const fs::path map = dir_ / "flat.csv";
+  saveHeightGrid(generateTerrain(request), map);
+  const fs::path out = dir_ / "run";
+  const RunResult run = runCli("walk --terrain " + map.string() +
+                               " --start 0.4,0.4,90 --path \"forward 0.04\" --select-at "
+                               "before-swing --planner heuristic --out " +
+                               out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["seeded"], false);  // no --seed: a drawn seed, reported
+  EXPECT_NEAR(j["start"]["yaw_deg"].get<double>(), 90.0, 1e-9);
+  EXPECT_EQ(j["select_at"], "before-swing");
+  EXPECT_EQ(j["planner"], "heuristic");
+}
+
+TEST_F(WalkCommand, BadArgumentsAreErrorsWithoutResults) {
+  const fs::path out = dir_ / "run";
+  for (const std::string& args :
+       {std::string("walk --kind nowhere --out "), std::string("walk --out "),
+        std::string("walk --kind flat --path \"jump 1\" --out "),
+        std::string("walk --kind flat --planner clever --out "),
+        std::string("walk --kind flat --map-source lidar --out "),
+        std::string("walk --kind flat --start 0.1,0.1 --out "),
+        std::string("walk --kind flat --robot /nonexistent.yaml --out ")}) {
+    const RunResult run = runCli(args + out.string());
+    EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.output;
+    EXPECT_NE(run.output.find("error"), std::string::npos) << run.output;
+    EXPECT_FALSE(fs::exists(out / "summary.json")) << args;
+  }
+}
+
+}  // namespace
+}  // namespace foothold

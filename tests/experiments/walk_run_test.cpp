@@ -1,0 +1,239 @@
+// Walks in the simulator: straight on flat ground, levelling on a slope,
+// falls and leaving the terrain as results, repeatability with a seed and
+// replay of an unseeded run, the sensor-map and before-swing options, and
+// the result files.
+#include "foothold/experiments/walk_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "foothold/control/trunk_pose.hpp"
+#include "foothold/core/error.hpp"
+
+namespace foothold {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A plane z = tan(slope) · (position along `uphill_deg`); slope 0 is flat.
+HeightGrid plane(double size, double slope_deg = 0.0, double uphill_deg = 0.0) {
+  GridGeometry g;
+  g.resolution = 0.005;
+  g.rows = static_cast<int>(std::lround(size / g.resolution)) + 1;
+  g.cols = g.rows;
+  HeightGrid grid(g);
+  const Eigen::Vector2d d(std::cos(uphill_deg * kDeg), std::sin(uphill_deg * kDeg));
+  for (int i = 0; i < g.rows; ++i) {
+    for (int j = 0; j < g.cols; ++j) {
+      grid(i, j) = std::tan(slope_deg * kDeg) * cellCentre(g, {i, j}).dot(d);
+    }
+  }
+  return grid;
+}
+
+WalkSetup setupFor(HeightGrid terrain, const std::string& path, std::uint64_t seed = 1) {
+  WalkSetup s;
+  s.terrain = std::move(terrain);
+  s.path = parseWalkPath(path);
+  s.seed = seed;
+  return s;
+}
+
+// The walk of the issue, 0.5 m straight on flat ground: one test case, so
+// that it runs once (ctest runs every test case in its own process).
+TEST(WalkRunTest, WalksHalfAMetreStraightOnFlatGroundWithoutFallingOrSlipping) {
+  const WalkResult r = runWalk(setupFor(plane(1.2), "forward 0.5"));
+  EXPECT_TRUE(r.completed);
+  EXPECT_FALSE(r.fell);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.status, SimulationStatus::kRunning);
+  EXPECT_GT(r.displacement, 0.45);
+  EXPECT_LT(r.displacement, 0.55);
+  EXPECT_LT(std::abs(r.heading_error), 3.0 * kDeg);
+  EXPECT_LT(r.max_orientation_error, 3.0 * kDeg);
+  EXPECT_EQ(r.steps_not_achievable, 0);
+  EXPECT_EQ(r.unreachable_targets, 0);
+  EXPECT_EQ(r.planner, "nominal");
+
+  // Slippage is near zero. 13 body steps: every walking stance of every leg has a slip value.
+  EXPECT_GE(r.slip_samples, 36);
+  ASSERT_TRUE(std::isfinite(r.mean_slip));
+  EXPECT_LT(r.mean_slip, 0.1);
+  EXPECT_GE(r.mean_slip, 0.0);
+  EXPECT_NEAR(r.total_slip, r.mean_slip * r.slip_samples, 1e-9);
+  for (const StanceRecord& s : r.stances) {
+    EXPECT_LE(s.start_time, s.end_time);
+    if (!std::isfinite(s.slip)) continue;
+    EXPECT_LT(s.slip, 0.3) << legName(s.leg) << " at " << s.start_time;
+    EXPECT_NEAR(s.slip, s.slip_distance / s.intended_motion, 1e-12);
+    EXPECT_TRUE(s.ground_contact);
+    if (s.searched) {
+      // Flat ground: the nominal cell has K1 = K2 = 0.
+      EXPECT_NEAR(s.coefficients.k1, 0.0, 1e-12);
+      EXPECT_NEAR(s.coefficients.k2, 0.0, 1e-12);
+      EXPECT_LE(s.coefficients.k4, 0.5 * std::sqrt(2.0) * 0.005 + 1e-12);
+      EXPECT_NEAR(s.target.z(), 0.0, 1e-12);
+    }
+  }
+
+  // The trajectory is sampled at its rate.
+  ASSERT_GT(r.trajectory.size(), 100u);
+  EXPECT_DOUBLE_EQ(r.trajectory.front().time, 0.0);
+  for (std::size_t k = 1; k + 1 < r.trajectory.size(); ++k) {
+    EXPECT_NEAR(r.trajectory[k].time - r.trajectory[k - 1].time, 0.01, 1e-9);
+  }
+  EXPECT_NEAR(r.trajectory.back().time, r.sim_time, 1e-9);
+  EXPECT_GE(r.distance, r.displacement);
+}
+
+TEST(WalkRunTest, WritesTheResultFiles) {
+  const WalkSetup setup = setupFor(plane(0.8), "forward 0.08");
+  const WalkResult result = runWalk(setup);
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "foothold_walk_files";
+  std::filesystem::create_directories(dir);
+  writeWalkResults(result, setup, dir);
+  std::ifstream summary_file(dir / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(summary_file);
+  for (const char* key : {"fell", "fall_time_s", "distance_m", "heading_error_deg",
+                          "max_orientation_error_deg", "mean_slip", "total_slip", "stances",
+                          "steps_not_achievable", "sim_time_s", "wall_time_s", "seed"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["fell"], false);
+  EXPECT_TRUE(j["fall_time_s"].is_null());
+  EXPECT_EQ(j["seed"].get<std::uint64_t>(), 1u);
+  EXPECT_EQ(j["stances"].get<std::size_t>(), result.stances.size());
+  EXPECT_NEAR(j["heading_error_deg"].get<double>(), result.heading_error / kDeg, 1e-9);
+
+  auto lines = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::vector<std::string> out;
+    for (std::string line; std::getline(in, line);)
+      out.push_back(line);
+    return out;
+  };
+  const auto stances = lines(dir / "stances.csv");
+  ASSERT_EQ(stances.size(), result.stances.size() + 1);
+  EXPECT_EQ(stances[0].substr(0, 39), "leg,start_time,end_time,K1,K2,K3,K4,Q,s");
+  const auto trajectory = lines(dir / "trajectory.csv");
+  ASSERT_EQ(trajectory.size(), result.trajectory.size() + 1);
+  auto columns = [](const std::string& line) {
+    return static_cast<int>(std::count(line.begin(), line.end(), ',')) + 1;
+  };
+  EXPECT_EQ(columns(trajectory[0]), 7 + 4 * kLegCount);
+  EXPECT_EQ(columns(trajectory[1]), 7 + 4 * kLegCount);
+  EXPECT_EQ(columns(stances[0]), columns(stances[1]));
+}
+
+TEST(WalkRunTest, SeededWalksAreBitIdentical) {
+  const WalkSetup setup = setupFor(plane(0.8), "forward 0.08", 5);
+  const WalkResult a = runWalk(setup);
+  const WalkResult b = runWalk(setup);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t k = 0; k < a.trajectory.size(); ++k) {
+    ASSERT_EQ(a.trajectory[k].position, b.trajectory[k].position) << k;
+    ASSERT_EQ(a.trajectory[k].yaw, b.trajectory[k].yaw) << k;
+  }
+  ASSERT_EQ(a.stances.size(), b.stances.size());
+  for (std::size_t k = 0; k < a.stances.size(); ++k) {
+    EXPECT_EQ(a.stances[k].slip_distance, b.stances[k].slip_distance);
+  }
+  EXPECT_EQ(a.mean_slip, b.mean_slip);
+}
+
+TEST(WalkRunTest, AnUnseededRunReportsItsSeedAndReplaysExactly) {
+  WalkSetup setup = setupFor(plane(0.8), "forward 0.04");
+  setup.seed.reset();
+  const WalkResult first = runWalk(setup);
+  EXPECT_FALSE(first.seeded);
+  setup.seed = first.seed;
+  const WalkResult replay = runWalk(setup);
+  EXPECT_TRUE(replay.seeded);
+  ASSERT_EQ(first.trajectory.size(), replay.trajectory.size());
+  EXPECT_EQ(first.trajectory.back().position, replay.trajectory.back().position);
+}
+
+// Mean tilt √(roll² + pitch²) over the trajectory [rad].
+double meanTilt(const WalkResult& r) {
+  double sum = 0.0;
+  for (const TrajectorySample& s : r.trajectory)
+    sum += std::hypot(s.roll, s.pitch);
+  return sum / static_cast<double>(r.trajectory.size());
+}
+
+TEST(WalkRunTest, ImuLevellingKeepsTheTrunkLevelOnASideSlope) {
+  // Walking along a 10° slope that rises to the left.
+  WalkSetup setup = setupFor(plane(1.0, 10.0, 90.0), "forward 0.2", 2);
+  const WalkResult levelled = runWalk(setup);
+  setup.gait.levelling_gain = 0.0;
+  const WalkResult unlevelled = runWalk(setup);
+  ASSERT_TRUE(levelled.completed);
+  ASSERT_TRUE(unlevelled.completed);
+  EXPECT_LT(levelled.max_orientation_error, 1.5 * kDeg);
+  EXPECT_LT(meanTilt(levelled), 0.75 * meanTilt(unlevelled));
+}
+
+TEST(WalkRunTest, WalkingOffACliffIsAFallNotAnError) {
+  HeightGrid terrain = plane(1.0);
+  for (int i = 0; i < terrain.rows(); ++i) {
+    for (int j = 0; j < terrain.cols(); ++j) {
+      if (cellCentre(terrain.geometry(), {i, j}).x() > 0.45) terrain(i, j) = -0.3;
+    }
+  }
+  const WalkResult r = runWalk(setupFor(std::move(terrain), "forward 0.5"));
+  EXPECT_TRUE(r.fell);
+  EXPECT_TRUE(isFall(r.status));
+  EXPECT_FALSE(r.completed);
+  EXPECT_TRUE(std::isfinite(r.fall_time));
+  EXPECT_NEAR(r.fall_time, r.sim_time, 1e-12);
+}
+
+TEST(WalkRunTest, LeavingTheTerrainEndsTheWalkWithAClearResult) {
+  const WalkResult r = runWalk(setupFor(plane(0.6), "forward 0.5"));
+  EXPECT_EQ(r.status, SimulationStatus::kLeftTerrain);
+  EXPECT_FALSE(r.fell);
+  EXPECT_FALSE(r.completed);
+  EXPECT_GT(r.displacement, 0.02);
+}
+
+TEST(WalkRunTest, WalksWithTheSensorMapAndWithBeforeSwingSelection) {
+  WalkSetup sensor = setupFor(plane(1.0), "forward 0.12", 3);
+  sensor.map_source = MapSource::kSensor;
+  const WalkResult a = runWalk(sensor);
+  EXPECT_TRUE(a.completed);
+  EXPECT_FALSE(a.fell);
+  WalkSetup before = setupFor(plane(1.0), "forward 0.12", 3);
+  before.gait.select_at = FootholdTiming::kBeforeSwing;
+  before.planner = parsePlannerSpec("heuristic");
+  const WalkResult b = runWalk(before);
+  EXPECT_TRUE(b.completed);
+  EXPECT_FALSE(b.fell);
+  EXPECT_EQ(b.planner, "heuristic");
+  EXPECT_EQ(b.steps_not_achievable, 0);
+}
+
+TEST(WalkRunTest, RejectsBadSetups) {
+  WalkSetup s = setupFor(plane(0.6), "forward 0.1");
+  s.path.clear();
+  EXPECT_THROW((void)runWalk(s), InputError);
+  s = setupFor(plane(0.6), "forward 0.1");
+  s.terrain(3, 3) = std::nan("");
+  EXPECT_THROW((void)runWalk(s), InputError);
+  s = setupFor(plane(0.6), "forward 0.1");
+  s.start = Eigen::Vector3d(0.01, 0.3, 0.0);  // feet off the terrain
+  EXPECT_THROW((void)runWalk(s), InputError);
+  EXPECT_THROW((void)parsePlannerSpec("clever"), InputError);
+  EXPECT_THROW((void)parsePlannerSpec("/nonexistent/surface.json"), InputError);
+  EXPECT_THROW((void)parseMapSource("lidar"), InputError);
+}
+
+}  // namespace
+}  // namespace foothold
