@@ -3,3 +3,10 @@ foothold_add_module(learning
           polynomial_basis.cpp sample_set.cpp terrain_input.cpp
   DEPENDS foothold::features Eigen3::Eigen
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
+# As in the features module: -ffp-contract=off keeps a·b + c as two rounded
+# operations (no FMA), so the AVX2 and AVX-512 variants of the column kernels
+# (polynomial_basis.cpp) and the scalar evaluate() give bit-identical results;
+# the other two flags let GCC vectorise comparisons and std::sqrt. None of
+# them changes an IEEE result.
+target_compile_options(foothold_learning PRIVATE
+  -fno-math-errno -fno-trapping-math -ffp-contract=off)

@@ -5,6 +5,18 @@
 
 #include "foothold/core/error.hpp"
 
+// The column kernels are also compiled for AVX2 and AVX-512, and the
+// constructor picks the best the CPU has (as the features module does, see
+// docs/features.md). The module is built with -ffp-contract=off (no FMA), so
+// every variant performs the same IEEE operations in the same order as
+// combine(): results do not depend on the machine.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define FOOTHOLD_ISA_VARIANTS 1
+#define FOOTHOLD_TARGET(isa) __attribute__((target(isa)))
+#else
+#define FOOTHOLD_ISA_VARIANTS 0
+#endif
+
 namespace foothold {
 namespace {
 
@@ -105,8 +117,11 @@ struct FixedShape {
     return horner<0, D, Exponents{}>(c, x);
   }
 
-  static void combineColumns(const double* c, const ColumnArgs& a, std::size_t count, double* out,
-                             std::uint8_t* inside) noexcept {
+  // The loop over points, inlined into one wrapper per instruction set
+  // below so that each is vectorised for that set.
+  [[gnu::always_inline]] static inline void columnsLoop(const double* c, const ColumnArgs& a,
+                                                        std::size_t count, double* out,
+                                                        std::uint8_t* inside) noexcept {
     // Local copies: stores to `out` could alias the caller's arrays, which
     // would force a reload of every coefficient and pointer per point.
     double coefficients[kTerms];
@@ -140,6 +155,23 @@ struct FixedShape {
       inside[p] = static_cast<std::uint8_t>(ok);
     }
   }
+
+  static void combineColumns(const double* c, const ColumnArgs& a, std::size_t count, double* out,
+                             std::uint8_t* inside) noexcept {
+    columnsLoop(c, a, count, out, inside);
+  }
+#if FOOTHOLD_ISA_VARIANTS
+  FOOTHOLD_TARGET("avx2")
+  static void combineColumnsAvx2(const double* c, const ColumnArgs& a, std::size_t count,
+                                 double* out, std::uint8_t* inside) noexcept {
+    columnsLoop(c, a, count, out, inside);
+  }
+  FOOTHOLD_TARGET("avx512f")
+  static void combineColumnsAvx512(const double* c, const ColumnArgs& a, std::size_t count,
+                                   double* out, std::uint8_t* inside) noexcept {
+    columnsLoop(c, a, count, out, inside);
+  }
+#endif
 };
 
 using Kernel = double (*)(const double*, const double*) noexcept;
@@ -151,16 +183,50 @@ constexpr std::array<Kernel, sizeof...(D)> kernelsFor(std::index_sequence<D...>)
   return {&FixedShape<N, static_cast<int>(D)>::combine...};
 }
 
-template <int N, std::size_t... D>
-constexpr std::array<ColumnKernel, sizeof...(D)> columnKernelsFor(std::index_sequence<D...>) {
-  return {&FixedShape<N, static_cast<int>(D)>::combineColumns...};
+// Instruction sets the column kernels are compiled for (kBaseline always).
+enum class Isa { kBaseline, kAvx2, kAvx512 };
+
+template <Isa I, int N, int D>
+constexpr ColumnKernel columnKernel() {
+#if FOOTHOLD_ISA_VARIANTS
+  if constexpr (I == Isa::kAvx512) return &FixedShape<N, D>::combineColumnsAvx512;
+  if constexpr (I == Isa::kAvx2) return &FixedShape<N, D>::combineColumnsAvx2;
+#endif
+  return &FixedShape<N, D>::combineColumns;
 }
 
-constexpr auto kColumnKernels = std::array{
-    columnKernelsFor<1>(std::make_index_sequence<PolynomialBasis::kMaxUnrolledDegree + 1>{}),
-    columnKernelsFor<2>(std::make_index_sequence<PolynomialBasis::kMaxUnrolledDegree + 1>{}),
-    columnKernelsFor<3>(std::make_index_sequence<PolynomialBasis::kMaxUnrolledDegree + 1>{}),
-    columnKernelsFor<4>(std::make_index_sequence<PolynomialBasis::kMaxUnrolledDegree + 1>{})};
+template <Isa I, int N, std::size_t... D>
+constexpr std::array<ColumnKernel, sizeof...(D)> columnKernelsFor(std::index_sequence<D...>) {
+  return {columnKernel<I, N, static_cast<int>(D)>()...};
+}
+
+template <Isa I>
+constexpr auto columnKernelTable() {
+  return std::array{
+      columnKernelsFor<I, 1>(std::make_index_sequence<PolynomialBasis::kMaxUnrolledDegree + 1>{}),
+      columnKernelsFor<I, 2>(std::make_index_sequence<PolynomialBasis::kMaxUnrolledDegree + 1>{}),
+      columnKernelsFor<I, 3>(std::make_index_sequence<PolynomialBasis::kMaxUnrolledDegree + 1>{}),
+      columnKernelsFor<I, 4>(std::make_index_sequence<PolynomialBasis::kMaxUnrolledDegree + 1>{})};
+}
+
+constexpr auto kColumnKernels =
+    std::array{columnKernelTable<Isa::kBaseline>(), columnKernelTable<Isa::kAvx2>(),
+               columnKernelTable<Isa::kAvx512>()};
+
+// The best instruction set this CPU has, asked once.
+Isa cpuIsa() noexcept {
+#if FOOTHOLD_ISA_VARIANTS
+  static const Isa isa = [] {
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f")) return Isa::kAvx512;
+    if (__builtin_cpu_supports("avx2")) return Isa::kAvx2;
+    return Isa::kBaseline;
+  }();
+  return isa;
+#else
+  return Isa::kBaseline;
+#endif
+}
 
 constexpr auto kKernels =
     std::array{kernelsFor<1>(std::make_index_sequence<PolynomialBasis::kMaxUnrolledDegree + 1>{}),
@@ -187,7 +253,8 @@ PolynomialBasis::PolynomialBasis(int variables, int degree)
   if (degree <= kMaxUnrolledDegree) {
     kernel_ = kKernels[static_cast<std::size_t>(variables - 1)][static_cast<std::size_t>(degree)];
     column_kernel_ =
-        kColumnKernels[static_cast<std::size_t>(variables - 1)][static_cast<std::size_t>(degree)];
+        kColumnKernels[static_cast<std::size_t>(cpuIsa())][static_cast<std::size_t>(variables - 1)]
+                      [static_cast<std::size_t>(degree)];
   }
 }
 

@@ -29,52 +29,60 @@ FootholdSelector::FootholdSelector(std::shared_ptr<const DecisionSurface> surfac
 }
 
 FootholdChoice FootholdSelector::choose(const FootholdQuery& query, SelectionWorkspace& workspace) {
-  detail::startSearch(query, params_.window, workspace);
+  // Every score and label is written below, so the buffers need no clearing.
+  detail::prepareSearch(query, params_.window, workspace);
   const FeatureWindow& f = workspace.features;
-  const DecisionSurface& surface = *surface_;
   const std::size_t n = workspace.q.size();
   const detail::CertaintyTest certainty(query, params_.certainty);
 
-  // P, the bounds test and Q over the whole window in simple loops, then the
-  // tests cell by cell.
+  // P and the bounds test over the whole window in one call, then the tests.
   const std::array<const double*, kMaxTerrainInputs> columns = {f.k1.data(), f.k2.data(),
                                                                 f.k3.data(), f.k4.data()};
   double* q = workspace.q.data();
   std::uint8_t* in_bounds = workspace.scratch.data();
-  surface.evaluateColumns(columns, n, q, in_bounds);
-  const double k = params_.k;
-  for (std::size_t i = 0; i < n; ++i)
-    q[i] += k * f.k4[i];
-
-  // The tests in the documented order. Q stays for every cell whose
-  // coefficients are known, even when a later test excludes it, so that the
-  // assessment can be inspected.
+  surface_->evaluateColumns(columns, n, q, in_bounds);
   ExclusionReason* reason = workspace.exclusion.data();
-  const double q_max = params_.q_max;
-  // Without a reachability test the argmin is taken in the same pass.
   const bool reachability = detail::hasReachability(query);
-  int best = -1;
-  int acceptable = 0;
+
+  if (!certainty.active()) {
+    // The common case, without per-cell calls: one branch-free pass labels
+    // every cell and finds the least Q, a second the tie-break (see
+    // detail::labelCells).
+    const detail::LabelCounts counts = detail::labelCells({.p = q,
+                                                           .k4 = f.k4.data(),
+                                                           .z = f.z.data(),
+                                                           .in_bounds = in_bounds,
+                                                           .k = params_.k,
+                                                           .q_max = params_.q_max},
+                                                          n, q, reason);
+    if (!reachability) {
+      return detail::makeChoice(query, workspace, detail::argminScore(workspace, counts),
+                                counts.acceptable);
+    }
+    detail::applyReachability(query, workspace);
+    return detail::makeChoice(query, workspace, detail::argminScore(workspace));
+  }
+
+  // With certainty grids: the tests in the documented order, cell by cell.
+  // Q stays for every cell whose coefficients are known, even when a later
+  // test excludes it, so that the assessment can be inspected.
+  const double k = params_.k;
+  const double q_max = params_.q_max;
   for (std::size_t i = 0; i < n; ++i) {
+    q[i] += k * f.k4[i];
     if (std::isnan(q[i]) || std::isnan(f.z[i])) {
       reason[i] = ExclusionReason::kUnknown;
       q[i] = std::numeric_limits<double>::quiet_NaN();
       continue;
     }
-    if (certainty.active()) {
-      reason[i] = certainty(detail::windowCell(workspace, static_cast<int>(i)));
-      if (reason[i] != ExclusionReason::kNone) continue;
-    }
+    reason[i] = certainty(detail::windowCell(workspace, static_cast<int>(i)));
+    if (reason[i] != ExclusionReason::kNone) continue;
     if (in_bounds[i] == 0) {
       reason[i] = ExclusionReason::kOutsideTrainingBounds;
     } else if (q[i] > q_max) {
       reason[i] = ExclusionReason::kQAboveMax;
-    } else if (!reachability) {
-      ++acceptable;
-      if (detail::betterCell(workspace, static_cast<int>(i), best)) best = static_cast<int>(i);
     }
   }
-  if (!reachability) return detail::makeChoice(query, workspace, best, acceptable);
   detail::applyReachability(query, workspace);
   return detail::makeChoice(query, workspace, detail::argminScore(workspace));
 }

@@ -3,6 +3,10 @@
 // and the final argmin.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
 #include "foothold/selection/foothold_planner.hpp"
 
 namespace foothold::detail {
@@ -13,6 +17,34 @@ void checkQuery(const FootholdQuery& query);
 /// Resizes `workspace` to `window` if needed, computes the features, sets
 /// every score to NaN and every label to kNone.
 void startSearch(const FootholdQuery& query, int window, SelectionWorkspace& workspace);
+/// startSearch() without clearing scores and labels, for a planner that
+/// writes every one of them.
+void prepareSearch(const FootholdQuery& query, int window, SelectionWorkspace& workspace);
+
+/// Per-cell inputs of labelCells() (arrays of the window's size).
+struct LabelInputs {
+  const double* p;                ///< predicted slip P
+  const double* k4;               ///< K4 [m]
+  const double* z;                ///< height [m]
+  const std::uint8_t* in_bounds;  ///< 1 inside the surface's training bounds
+  double k;                       ///< weight of K4 in Q [1/m]
+  double q_max;                   ///< Q threshold
+};
+
+/// What labelCells() found.
+struct LabelCounts {
+  int acceptable = 0;  ///< cells labelled kNone
+  /// Least Q among them (+inf when there are none).
+  double min_q = std::numeric_limits<double>::infinity();
+};
+
+/// The learned selector's tests without certainty grids, in one pass:
+/// q[i] = P + k·K4 (NaN when unknown) and reason[i] = kUnknown,
+/// kOutsideTrainingBounds, kQAboveMax or kNone, the first test failed. `q`
+/// may be `in.p`. Compiled for several instruction sets, with the same
+/// results on each.
+[[nodiscard]] LabelCounts labelCells(const LabelInputs& in, std::size_t count, double* q,
+                                     ExclusionReason* reason) noexcept;
 
 /// Map cell of window entry `index`.
 [[nodiscard]] inline CellIndex windowCell(const SelectionWorkspace& workspace, int index) noexcept {
@@ -84,5 +116,9 @@ void applyReachability(const FootholdQuery& query, SelectionWorkspace& workspace
 
 /// Acceptable cell of least score (ties: smaller K4, then first), or −1.
 [[nodiscard]] int argminScore(const SelectionWorkspace& workspace) noexcept;
+/// The same when labelCells() has found the least score: only the cells
+/// with that score are compared.
+[[nodiscard]] int argminScore(const SelectionWorkspace& workspace,
+                              const LabelCounts& counts) noexcept;
 
 }  // namespace foothold::detail
