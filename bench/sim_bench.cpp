@@ -22,11 +22,13 @@ foothold::HeightGrid terrain(foothold::TerrainKind kind) {
 }
 
 void walk(benchmark::State& state, foothold::TerrainKind kind, int iterations,
-          foothold::MapSource source) {
+          foothold::MapSource source,
+          double relaxation = foothold::SimulationParams{}.solver_relaxation) {
   foothold::WalkSetup setup;
   setup.terrain = terrain(kind);
   setup.path = foothold::parseWalkPath("forward 0.5");
   setup.sim.solver_iterations = iterations;
+  setup.sim.solver_relaxation = relaxation;
   setup.map_source = source;
   setup.record_trajectory = false;
   setup.seed = 1;
@@ -45,6 +47,14 @@ void BM_WalkRough(benchmark::State& state) {
        foothold::MapSource::kTruth);
 }
 BENCHMARK(BM_WalkRough)->Arg(20)->Arg(10)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// 10 iterations with SOR 1.7: walking slip within the default's spread of
+// the direct solver's, but it fails the friction tests (docs/simulator.md
+// "Speed"); kept to show what a cheaper solver setting buys.
+void BM_WalkRoughRelaxed(benchmark::State& state) {
+  walk(state, foothold::TerrainKind::kRough, 10, foothold::MapSource::kTruth, 1.7);
+}
+BENCHMARK(BM_WalkRoughRelaxed)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_WalkFlat(benchmark::State& state) {
   walk(state, foothold::TerrainKind::kFlat, 20, foothold::MapSource::kTruth);
