@@ -10,6 +10,11 @@
 #include "foothold/selection/foothold_selector.hpp"
 #include "selection/selection_fixtures.hpp"
 
+// GCC 12 at -O2 inlines these replacements into the standard library's
+// callers and then reports free() on "new" memory as mismatched; the pair
+// below is consistent (malloc/free), so the warning is a false positive here.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 long g_allocations = 0;  // the tests run on one thread
 }  // namespace
