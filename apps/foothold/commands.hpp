@@ -14,5 +14,10 @@ void addLearnCommand(CLI::App& app);
 void addPredictCommand(CLI::App& app);
 void addScoreCommand(CLI::App& app);
 void addWalkCommand(CLI::App& app);
+void addCollectCommand(CLI::App& app);
+void addMergeCommand(CLI::App& app);
+void addEvaluateCommand(CLI::App& app);
+void addScenarioCommand(CLI::App& app);
+void addReproduceCommand(CLI::App& app);
 
 }  // namespace foothold::cli

@@ -23,6 +23,11 @@ int main(int argc, char** argv) {
   addPredictCommand(app);
   addScoreCommand(app);
   addWalkCommand(app);
+  addCollectCommand(app);
+  addMergeCommand(app);
+  addEvaluateCommand(app);
+  addScenarioCommand(app);
+  addReproduceCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,91 @@
+// `foothold reproduce`: the paper's experiments end to end — collection,
+// learning, Figs. 4–10 and a report that sets each finding beside
+// foothold's measured number (docs/experiments.md). The work is
+// foothold::reproducePaper (experiments).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "foothold/experiments/progress_line.hpp"
+#include "foothold/experiments/reproduction.hpp"
+
+namespace foothold::cli {
+namespace {
+
+std::atomic<bool> g_reproduce_interrupted{false};
+
+extern "C" void onReproduceInterrupt(int /*signal*/) {
+  g_reproduce_interrupted.store(true);
+}
+
+struct ReproduceCommandOptions {
+  bool quick = false;
+  int jobs = 0;
+  std::uint64_t seed = 1;
+  bool no_sensor = false;
+  std::string plots;
+  std::string out;
+};
+
+void runReproduce(const ReproduceCommandOptions& o) {
+  ReproduceOptions options;
+  options.out = o.out;
+  options.plan = reproductionPlan(o.quick, o.seed);
+  options.plan.sensor_evaluation = !o.no_sensor;
+  options.jobs = o.jobs;
+  if (!o.plots.empty()) options.plot_script = o.plots;
+  options.log = &std::cout;
+  if (::isatty(::fileno(stderr)) != 0) options.progress = &std::cerr;
+  options.stop = &g_reproduce_interrupted;
+  auto previous = std::signal(SIGINT, onReproduceInterrupt);
+  ReproduceResult r;
+  try {
+    r = reproducePaper(options);
+  } catch (...) {
+    std::signal(SIGINT, previous);
+    throw;
+  }
+  std::signal(SIGINT, previous);
+  std::cout << "\nfindings:\n";
+  for (std::size_t k = 0; k < r.findings.size(); ++k) {
+    std::cout << fmt::format("  {:>2}. [{}] {}: {}\n", k + 1, toString(r.findings[k].verdict),
+                             r.findings[k].figure, r.findings[k].id);
+  }
+  for (const std::string& p : r.problems)
+    std::cout << "problem: " << p << '\n';
+  std::cout << fmt::format("reproduce: done in {} -> {}\n", formatDuration(r.wall_time),
+                           r.report.string());
+}
+
+}  // namespace
+
+void addReproduceCommand(CLI::App& app) {
+  auto options = std::make_shared<ReproduceCommandOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "reproduce",
+      "Reproduce the paper's results in one run: collect samples (random and primitives), learn "
+      "the four surfaces (Figs. 4, 5), assess a window (Fig. 6), compare the planners (Fig. 7, "
+      "also on the sensor map), walk the rocky scenario (Figs. 8-10), and write OUT/report.md "
+      "and OUT/report.json with each finding, foothold's number and a verdict. Interrupted "
+      "collections resume when run again with the same OUT. See docs/experiments.md.");
+  sub->add_flag("--quick", options->quick,
+                "Smaller protocols (within 10 minutes on 2 cores; the full run within an hour).");
+  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).");
+  sub->add_option("--seed", options->seed, "Base seed of everything (default 1).");
+  sub->add_flag("--no-sensor", options->no_sensor,
+                "Skip the Fig. 7 evaluation on the sensor's map.");
+  sub->add_option("--plots", options->plots,
+                  "The figure script (default: $FOOTHOLD_PLOTS, else scripts/plots of the source "
+                  "tree).");
+  sub->add_option("--out", options->out, "Output directory (created).")->required();
+  sub->callback([options] { runReproduce(*options); });
+}
+
+}  // namespace foothold::cli

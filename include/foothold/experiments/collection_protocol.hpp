@@ -1,0 +1,124 @@
+// The two data-collection protocols of PAPER.md §V-A, as data.
+//
+// random: the robot walks a straight path over a fresh random rough terrain
+// per trial and puts every foot on a uniformly random reachable cell of its
+// 15 × 15 window (the `random` planner); every stance with a slip value is
+// one sample.
+//
+// primitives (DESIGN.md §4): every ground primitive, at every height and
+// yaw of the protocol, is stamped into flat ground under the three feet of
+// one tripod, at the footholds those feet take in their first stance of a
+// flat-ground walk (found once by a probe walk with nominal footholds); the
+// robot walks the same short path with the random planner, so each of those
+// feet lands at a random offset inside its window on the primitive, and
+// the slip of that stance is the sample. A configuration is (primitive,
+// height, yaw, tripod); trial t runs configuration t mod C, so more trials
+// than C repeat the sweep with new random offsets. docs/experiments.md has
+// the reasons (two tripods in separate trials: same-side neighbours of the
+// two tripods are only 9.5 cm apart, less than two footprints).
+//
+// The protocol is plain data with a canonical JSON description: two sample
+// files are parts of the same experiment exactly when their descriptions are
+// equal (merge refuses anything else).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "foothold/selection/baseline_planners.hpp"
+#include "foothold/terrain/ground_primitive.hpp"
+#include "foothold/terrain/rough_terrain.hpp"
+
+namespace foothold {
+
+/// How the robot collects slip samples.
+enum class CollectionStrategy { kRandom, kPrimitives };
+
+/// "random" / "primitives".
+[[nodiscard]] std::string_view toString(CollectionStrategy strategy) noexcept;
+/// Parses "random" / "primitives"; InputError naming the text otherwise.
+[[nodiscard]] CollectionStrategy parseCollectionStrategy(std::string_view text);
+
+/// The random-terrain strategy.
+struct RandomStrategyParams {
+  /// The rough field of every trial (a fresh seed per trial); the defaults are
+  /// those of `foothold terrain --kind rough` (3 cm peak to peak).
+  RoughTerrainParams rough;
+  /// Terrain extent (W, H) [m]; default 2 × 2 (that of `--kind rough`, so a
+  /// trial can be replayed with `foothold walk --kind rough --terrain-seed`).
+  Eigen::Vector2d terrain_size{2.0, 2.0};
+  /// Length of the straight walk of a trial [m], (0, 1.5]; default 0.5.
+  double distance = 0.5;
+};
+
+/// The ground-primitive strategy.
+struct PrimitiveStrategyParams {
+  /// Primitives swept (default all seven, DESIGN.md §4 order).
+  std::vector<PrimitiveKind> kinds{kGroundPrimitives.begin(), kGroundPrimitives.end()};
+  /// Heights swept [m], each in [0, 0.04]; default 0, 1, 2, 3, 4 cm.
+  std::vector<double> heights{0.0, 0.01, 0.02, 0.03, 0.04};
+  /// Yaws swept [deg]; default 0, 45, …, 315.
+  std::vector<double> yaws_deg{0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0};
+  /// Radius of the region each stamped primitive changes [m], (0, 0.065];
+  /// default 0.06: the 15 × 15 window (half-diagonal 5 cm) plus the ring
+  /// K1..K3 read, and less than half the 13.5 cm between neighbouring feet
+  /// of one side.
+  double footprint_radius = kDefaultFootprintRadius;
+  /// Extent of the flat ground (W, H) [m]; default 0.8 × 0.8.
+  Eigen::Vector2d terrain_size{0.8, 0.8};
+  /// Length of the straight walk of a trial [m], (0, 0.5]; default 0.08: two
+  /// body steps, the shortest walk in which both tripods complete a stance
+  /// that carried the trunk forward.
+  double distance = 0.08;
+
+  /// Configurations of one sweep: kinds × heights × yaws × 2 tripods.
+  [[nodiscard]] std::size_t configurationCount() const noexcept;
+};
+
+/// One configuration of the primitive sweep.
+struct PrimitiveConfiguration {
+  PrimitiveKind kind = PrimitiveKind::kFlat;
+  double height = 0.0;    ///< [m]
+  double yaw_deg = 0.0;   ///< [deg]
+  int tripod = 0;         ///< 0 or 1 (kTripodGroups)
+  std::size_t sweep = 0;  ///< which repetition of the sweep (trial / configurationCount)
+};
+
+/// The configuration of `trial`: trial mod C, in the order kind (slowest),
+/// height, yaw, tripod (fastest).
+[[nodiscard]] PrimitiveConfiguration primitiveConfiguration(const PrimitiveStrategyParams& params,
+                                                            std::size_t trial);
+
+/// A whole collection experiment.
+struct CollectionProtocol {
+  CollectionStrategy strategy = CollectionStrategy::kRandom;
+  /// Base seed: every trial's seeds derive from (seed, trial) only.
+  std::uint64_t seed = 1;
+  /// Number of trials; 0 = the default (random: 100; primitives: one sweep).
+  std::size_t trials = 0;
+  RandomStrategyParams random;
+  PrimitiveStrategyParams primitives;
+  /// The random planner's window and certainty tests (default 15 × 15).
+  RandomPlannerParams planner;
+
+  /// Trials the protocol runs (resolves trials = 0).
+  [[nodiscard]] std::size_t trialCount() const noexcept;
+  /// InputError naming the field when a value is out of range.
+  void validate() const;
+};
+
+/// The protocol of `strategy` with its defaults; `quick` shrinks it for the
+/// ten-minute reproduction (random: 24 trials of 0.4 m; primitives: heights
+/// 0, 2, 4 cm and yaws 0, 90, 180, 270°).
+[[nodiscard]] CollectionProtocol defaultCollectionProtocol(CollectionStrategy strategy,
+                                                           bool quick = false);
+
+/// Canonical one-line JSON description of the protocol (every parameter that
+/// changes the samples, and the foothold version).
+[[nodiscard]] std::string protocolDescription(const CollectionProtocol& protocol);
+
+}  // namespace foothold

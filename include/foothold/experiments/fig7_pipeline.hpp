@@ -1,0 +1,61 @@
+// Fig. 7 from end to end: samples → four surfaces → the comparison walks.
+//
+// What `foothold evaluate` and `foothold reproduce` run: take the sample
+// files given, or collect them (into OUT/samples-<strategy>.csv, reusing a
+// complete file of the same protocol there and resuming an interrupted
+// one), learn the four surfaces of paperSurfaceVariants() and save them as
+// OUT/surfaces/<name>.json (loadable by `foothold walk --planner` and
+// `foothold score --surface`), walk every condition (fig7_evaluation.hpp),
+// write OUT/<stem>.csv and OUT/<stem>.json, and draw OUT/<stem>.png.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "foothold/experiments/collection_protocol.hpp"
+#include "foothold/experiments/fig7_evaluation.hpp"
+#include "foothold/experiments/plot_tool.hpp"
+
+namespace foothold {
+
+/// Options of the pipeline.
+struct Fig7PipelineOptions {
+  std::filesystem::path out;  ///< output directory (created)
+  /// Sample files to learn from; unset = collect with the protocol below.
+  std::optional<std::filesystem::path> samples_random, samples_primitives;
+  CollectionProtocol random_protocol = defaultCollectionProtocol(CollectionStrategy::kRandom);
+  CollectionProtocol primitive_protocol =
+      defaultCollectionProtocol(CollectionStrategy::kPrimitives);
+  LearningParams learning;
+  EvaluationProtocol evaluation;
+  std::string stem = "fig7";                ///< names of the result files
+  int jobs = 0;                             ///< worker threads; 0 = one per core
+  std::ostream* progress = nullptr;         ///< progress lines (a terminal), or nullptr
+  const std::atomic<bool>* stop = nullptr;  ///< interrupts a collection (kept for resuming)
+  std::optional<PlotTool> plots;            ///< unset = no figure
+};
+
+/// What the pipeline produced.
+struct Fig7PipelineResult {
+  std::filesystem::path samples_random, samples_primitives;  ///< the files learned from
+  std::vector<LearnedSurface> surfaces;                      ///< paperSurfaceVariants() order
+  EvaluationResult evaluation;
+  std::vector<std::string> problems;  ///< figures that could not be drawn, in words
+  double collection_time = 0.0;       ///< wall time spent collecting [s]
+};
+
+/// Runs the pipeline. InputError for bad options or sample files, and when
+/// a collection is interrupted (its journal is kept: run again to resume).
+[[nodiscard]] Fig7PipelineResult runFig7Pipeline(const Fig7PipelineOptions& options);
+
+/// Collects `protocol` into `path` unless a complete file of the same
+/// protocol is there already (then it is reused); resumes a journal left by
+/// an interrupted run. Returns the wall time spent [s]. InputError when interrupted.
+double collectOrReuse(const CollectionProtocol& protocol, const std::filesystem::path& path,
+                      int jobs, std::ostream* progress, const std::atomic<bool>* stop);
+
+}  // namespace foothold

@@ -1,0 +1,76 @@
+// Reproducing the paper in one call: `foothold reproduce`.
+//
+// reproducePaper runs, into one directory: both data collections, the four
+// decision surfaces with Figs. 4 and 5, the Fig. 6 window, the Fig. 7
+// comparison (on the true terrain and again on the structured-light
+// sensor's map), and the rocky scenario of Figs. 8–10 with the best learned
+// surface; then it writes report.md and report.json, which set each of the
+// paper's findings (DESIGN.md §5) beside foothold's measured numbers and a
+// plain verdict (findings.hpp). Nothing in it is tuned towards the paper:
+// the protocols are fixed by reproductionPlan, and a finding that does not
+// reproduce is reported with its data.
+//
+// Two sizes: the full plan (finishes within an hour on 2 cores) and the
+// quick plan (within ten minutes), which sweeps fewer primitive heights and
+// yaws, collects fewer random walks and walks shorter and fewer runs.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "foothold/experiments/collection_protocol.hpp"
+#include "foothold/experiments/fig7_evaluation.hpp"
+#include "foothold/experiments/findings.hpp"
+#include "foothold/experiments/rocky_scenario.hpp"
+
+namespace foothold {
+
+/// The protocols of one reproduction.
+struct ReproductionPlan {
+  bool quick = false;
+  CollectionProtocol random;
+  CollectionProtocol primitives;
+  LearningParams learning;
+  EvaluationProtocol evaluation;
+  RockyScenarioParams rocky;
+  bool sensor_evaluation = true;  ///< also run Fig. 7 on the sensor's map
+};
+
+/// Full: random 200 walks of 0.5 m, primitives two sweeps of 560 trials,
+/// Fig. 7 over 10 runs of 1 m (the paper: 3 runs; more runs make the
+/// verdicts meaningful). Quick: random 24 walks of 0.4 m, primitives one sweep
+/// over heights 0, 2, 4 cm and yaws 0, 90, 180, 270° (168 trials), Fig. 7
+/// over 3 runs of 0.5 m. Every seed is `seed`.
+[[nodiscard]] ReproductionPlan reproductionPlan(bool quick, std::uint64_t seed = 1);
+
+/// How to run it.
+struct ReproduceOptions {
+  std::filesystem::path out;  ///< output directory (created)
+  ReproductionPlan plan = reproductionPlan(false);
+  int jobs = 0;  ///< worker threads; 0 = one per core
+  /// The figure script; unset = findPlotTool's search.
+  std::optional<std::filesystem::path> plot_script;
+  std::ostream* log = nullptr;              ///< one line per stage (stdout), or nullptr
+  std::ostream* progress = nullptr;         ///< progress lines (a terminal), or nullptr
+  const std::atomic<bool>* stop = nullptr;  ///< interrupts a collection (resumable)
+};
+
+/// What it found.
+struct ReproduceResult {
+  std::vector<Finding> findings;
+  std::vector<std::string> problems;  ///< figures that could not be drawn, in words
+  std::filesystem::path report;       ///< DIR/report.md
+  double wall_time = 0.0;             ///< [s]
+};
+
+/// Runs everything (see the header comment). InputError on bad options or
+/// when interrupted (the collections resume on the next run with the same
+/// directory); SimulationError only if a scenario walk diverges.
+[[nodiscard]] ReproduceResult reproducePaper(const ReproduceOptions& options);
+
+}  // namespace foothold

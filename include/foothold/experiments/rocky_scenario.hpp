@@ -1,0 +1,73 @@
+// The rocky-terrain scenario of PAPER.md Figs. 8–10.
+//
+// On the rocky mock-up (terrain/rocky_terrain.hpp: boulders over 13 cm
+// beside a corridor whose stones reach 6.5 cm) the robot walks the paper's
+// path — 0.5 m forward, 0.06 m left, turn 45° left, 0.1 m forward — twice
+// from the same start with the same walk seed: once with nominal footholds
+// (no selection) and once with a learned decision surface. Measured per
+// run: whether it fell, the final heading against the commanded 45°, the
+// largest orientation error √(roll² + pitch²), the highest obstacle a foot
+// stood on; the trajectories feed Figs. 8 (trunk and foot heights), 9 (the
+// trunk's path in the plane) and 10 (the orientation error over time).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "foothold/experiments/plot_tool.hpp"
+#include "foothold/experiments/walk_run.hpp"
+#include "foothold/terrain/rocky_terrain.hpp"
+
+namespace foothold {
+
+/// The scenario's parameters.
+struct RockyScenarioParams {
+  /// Seed of the rocky map (the map of `foothold terrain --kind rocky --seed`).
+  std::uint64_t terrain_seed = 1;
+  /// Base seed of the walks: both use deriveSeed(seed, kScenarioRun, 0).
+  std::uint64_t seed = 1;
+  /// The path (walk_path.hpp syntax); default the paper's.
+  std::string path = "forward 0.5; left 0.06; turn 45; forward 0.1";
+  MapSource map_source = MapSource::kTruth;  ///< what both planners read
+  SelectorParams selector;                   ///< the learned run's selector
+};
+
+/// One of the two runs.
+struct RockyRun {
+  WalkSetup setup;
+  WalkResult result;
+  /// Highest terrain point a foot was put on (searched footholds with
+  /// ground contact), above the rocks' base z = 0 [m]; 0 without any.
+  double highest_foothold = 0.0;
+};
+
+/// Both runs and the map.
+struct RockyScenarioResult {
+  RockyScenarioParams params;
+  RockyTerrain terrain;
+  RockyRun nominal;
+  RockyRun learned;
+  std::string surface_name;  ///< label of the learned surface (e.g. its file name)
+};
+
+/// Runs both walks (in parallel when jobs != 1). InputError for a bad path or
+/// a missing surface; SimulationError when a simulation diverges.
+[[nodiscard]] RockyScenarioResult runRockyScenario(const RockyScenarioParams& params,
+                                                   std::shared_ptr<const DecisionSurface> surface,
+                                                   const std::string& surface_name, int jobs = 0);
+
+/// Writes DIR/nominal/ and DIR/learned/ (the `walk` files), DIR/terrain.csv
+/// (+ .yaml), DIR/path.csv (the commanded waypoints x,y) and DIR/rocky.json
+/// (the numbers of both runs). `dir` is created.
+void writeRockyScenario(const RockyScenarioResult& result, const std::filesystem::path& dir);
+
+/// Draws Figs. 8, 9 and 10 of the runs written in `dir` into
+/// figures/fig8.png, fig9.png, fig10.png; returns the problems (empty = all drawn).
+[[nodiscard]] std::vector<std::string> plotRockyScenario(const PlotTool& tool,
+                                                         const std::filesystem::path& dir,
+                                                         const std::filesystem::path& figures);
+
+}  // namespace foothold

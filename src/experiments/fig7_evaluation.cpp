@@ -1,0 +1,273 @@
+#include "foothold/experiments/fig7_evaluation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <optional>
+
+#include "foothold/core/atomic_file.hpp"
+#include "foothold/core/error.hpp"
+#include "foothold/experiments/experiment_seeds.hpp"
+#include "foothold/experiments/parallel_trials.hpp"
+#include "foothold/learning/csv_table.hpp"
+#include "foothold/terrain/terrain_generator.hpp"
+
+namespace foothold {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+nlohmann::json numberOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+ConditionSummary summarise(const EvaluationCondition& condition, std::vector<EvaluationRun> runs) {
+  ConditionSummary s;
+  s.name = condition.name;
+  s.unavailable = condition.unavailable;
+  s.per_run = std::move(runs);
+  double sum = 0.0, sum_mean_slip = 0.0;
+  int mean_slip_runs = 0;
+  for (const EvaluationRun& r : s.per_run) {
+    if (!r.error.empty()) continue;
+    ++s.runs;
+    sum += r.total_slip;
+    if (std::isfinite(r.mean_slip)) {
+      sum_mean_slip += r.mean_slip;
+      ++mean_slip_runs;
+    }
+    s.falls += r.fell ? 1 : 0;
+    s.steps_not_achievable += r.steps_not_achievable;
+  }
+  s.mean_total_slip = s.runs > 0 ? sum / s.runs : kNaN;
+  s.mean_slip = mean_slip_runs > 0 ? sum_mean_slip / mean_slip_runs : kNaN;
+  double squares = 0.0;
+  for (const EvaluationRun& r : s.per_run) {
+    if (r.error.empty())
+      squares += (r.total_slip - s.mean_total_slip) * (r.total_slip - s.mean_total_slip);
+  }
+  s.std_total_slip = s.runs > 1 ? std::sqrt(squares / (s.runs - 1)) : (s.runs == 1 ? 0.0 : kNaN);
+  return s;
+}
+
+}  // namespace
+
+std::vector<SurfaceVariant> paperSurfaceVariants() {
+  using enum TerrainInput;
+  return {
+      {"random-K1K2", CollectionStrategy::kRandom, {kK1, kK2}},
+      {"random-K1K2K3", CollectionStrategy::kRandom, {kK1, kK2, kK3}},
+      {"primitives-K1K2", CollectionStrategy::kPrimitives, {kK1, kK2}},
+      {"primitives-K1K2K3", CollectionStrategy::kPrimitives, {kK1, kK2, kK3}},
+  };
+}
+
+LearnedSurface learnSurface(const SurfaceVariant& variant, const SampleSet& samples,
+                            const LearningParams& params) {
+  LearnedSurface learned;
+  learned.variant = variant;
+  learned.samples = samples.size();
+  try {
+    const TrainingPoints points = discretiseSamples(samples, variant.inputs, params.bins);
+    learned.surface =
+        std::make_shared<const DecisionSurface>(DecisionSurface::fit(points, params.fit));
+  } catch (const InputError& e) {
+    learned.error = e.what();
+  }
+  return learned;
+}
+
+void EvaluationProtocol::validate() const {
+  if (runs < 1 || runs > 1000) throw InputError("evaluation: runs must be in [1, 1000]");
+  if (!(std::isfinite(distance) && distance > 0.0 && distance <= 1.5)) {
+    throw InputError("evaluation: distance must be in (0, 1.5] m");
+  }
+  rough.validate();
+  if (!(terrain_size.allFinite() && terrain_size.minCoeff() > 0.0)) {
+    throw InputError("evaluation: terrain size must be positive");
+  }
+  selector.validate();
+}
+
+std::vector<EvaluationCondition> fig7Conditions(const std::vector<LearnedSurface>& surfaces,
+                                                const EvaluationProtocol& protocol) {
+  std::vector<EvaluationCondition> conditions;
+  const auto baseline = [&](std::string name, PlannerSpec::Kind kind, bool flat) {
+    EvaluationCondition c;
+    c.name = std::move(name);
+    c.planner.kind = kind;
+    c.flat_terrain = flat;
+    conditions.push_back(std::move(c));
+  };
+  baseline("flat", PlannerSpec::Kind::kNominal, true);
+  baseline("nominal", PlannerSpec::Kind::kNominal, false);
+  baseline("random", PlannerSpec::Kind::kRandom, false);
+  baseline("heuristic", PlannerSpec::Kind::kHeuristic, false);
+  for (const LearnedSurface& s : surfaces) {
+    EvaluationCondition c;
+    c.name = s.variant.name;
+    c.planner.kind = PlannerSpec::Kind::kLearned;
+    c.planner.surface = s.surface;
+    c.planner.selector = protocol.selector;
+    if (!s.surface) c.unavailable = "not learned: " + s.error;
+    conditions.push_back(std::move(c));
+  }
+  return conditions;
+}
+
+const ConditionSummary* EvaluationResult::find(std::string_view name) const noexcept {
+  for (const ConditionSummary& c : conditions) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+EvaluationResult runEvaluation(const std::vector<EvaluationCondition>& conditions,
+                               const EvaluationProtocol& protocol, int jobs,
+                               const std::function<void(std::size_t, std::size_t)>& progress) {
+  protocol.validate();
+  const auto start = std::chrono::steady_clock::now();
+  const auto runs = static_cast<std::size_t>(protocol.runs);
+  const GridGeometry geometry = terrainGeometry(protocol.terrain_size);
+
+  // The terrains of the runs, shared by every condition.
+  std::vector<std::uint64_t> terrain_seeds(runs);
+  std::vector<HeightGrid> terrains(runs);
+  for (std::size_t r = 0; r < runs; ++r) {
+    terrain_seeds[r] = deriveSeed(protocol.seed, SeedStream::kEvaluationTerrain, r);
+    terrains[r] = generateRoughTerrain(geometry, protocol.rough, terrain_seeds[r]);
+  }
+  const HeightGrid flat(geometry, 0.0);
+
+  std::vector<std::vector<EvaluationRun>> results(conditions.size(),
+                                                  std::vector<EvaluationRun>(runs));
+  std::vector<std::size_t> items;  // condition · runs + run
+  for (std::size_t c = 0; c < conditions.size(); ++c) {
+    if (!conditions[c].unavailable.empty()) continue;
+    if (conditions[c].planner.kind == PlannerSpec::Kind::kLearned &&
+        !conditions[c].planner.surface) {
+      throw InputError("evaluation: condition " + conditions[c].name + " has no surface");
+    }
+    for (std::size_t r = 0; r < runs; ++r)
+      items.push_back(c * runs + r);
+  }
+  std::mutex mutex;
+  std::size_t done = 0;
+  ParallelOptions parallel;
+  parallel.jobs = jobs;
+  forEachTrial(items, parallel, [&](std::size_t item) {
+    const std::size_t c = item / runs, r = item % runs;
+    const EvaluationCondition& condition = conditions[c];
+    WalkSetup setup;
+    setup.terrain = condition.flat_terrain ? flat : terrains[r];
+    setup.path = {PathSegment{PathSegment::Kind::kForward, protocol.distance}};
+    setup.planner = condition.planner;
+    setup.map_source = protocol.map_source;
+    setup.seed = deriveSeed(protocol.seed, SeedStream::kEvaluationRun, r);
+    setup.record_trajectory = false;
+    EvaluationRun run;
+    run.run = static_cast<int>(r);
+    run.terrain_seed = condition.flat_terrain ? 0 : terrain_seeds[r];
+    run.walk_seed = *setup.seed;
+    try {
+      const WalkResult w = runWalk(setup);
+      run.total_slip = w.total_slip;
+      run.mean_slip = w.mean_slip;
+      run.slip_samples = w.slip_samples;
+      run.fell = w.fell;
+      run.completed = w.completed;
+      run.steps_not_achievable = w.steps_not_achievable;
+      run.distance = w.distance;
+      run.heading_error = w.heading_error;
+      run.max_orientation_error = w.max_orientation_error;
+      run.wall_time = w.wall_time;
+    } catch (const SimulationError& e) {
+      run.error = e.what();
+    }
+    const std::lock_guard lock(mutex);
+    results[c][r] = std::move(run);
+    ++done;
+    if (progress) progress(done, items.size());
+  });
+
+  EvaluationResult result;
+  result.protocol = protocol;
+  for (std::size_t c = 0; c < conditions.size(); ++c) {
+    std::vector<EvaluationRun> runs_of_c;
+    if (conditions[c].unavailable.empty()) runs_of_c = std::move(results[c]);
+    result.conditions.push_back(summarise(conditions[c], std::move(runs_of_c)));
+  }
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+void writeEvaluation(const EvaluationResult& result, const std::filesystem::path& dir,
+                     const std::string& stem) {
+  writeFileAtomically(dir / (stem + ".csv"), [&](std::ostream& out) {
+    out << "condition,runs,mean_total_slip,std_total_slip,mean_slip,falls,steps_not_achievable\n";
+    for (const ConditionSummary& c : result.conditions) {
+      out << c.name << ',' << c.runs << ',' << formatNumber(c.mean_total_slip) << ','
+          << formatNumber(c.std_total_slip) << ',' << formatNumber(c.mean_slip) << ',' << c.falls
+          << ',' << c.steps_not_achievable << '\n';
+    }
+  });
+  const EvaluationProtocol& p = result.protocol;
+  nlohmann::json j;
+  j["protocol"] = {{"seed", p.seed},
+                   {"runs", p.runs},
+                   {"distance_m", p.distance},
+                   {"terrain",
+                    {{"kind", "rough"},
+                     {"size_m", {p.terrain_size.x(), p.terrain_size.y()}},
+                     {"amplitude_m", p.rough.amplitude},
+                     {"feature_length_m", p.rough.feature_length},
+                     {"octaves", p.rough.octaves},
+                     {"persistence", p.rough.persistence}}},
+                   {"map_source", std::string(toString(p.map_source))},
+                   {"selector",
+                    {{"k", p.selector.k},
+                     {"window", p.selector.window},
+                     {"q_max", numberOrNull(p.selector.q_max)}}}};
+  j["wall_time_s"] = result.wall_time;
+  nlohmann::json conditions = nlohmann::json::array();
+  for (const ConditionSummary& c : result.conditions) {
+    nlohmann::json cj;
+    cj["condition"] = c.name;
+    if (!c.unavailable.empty()) cj["unavailable"] = c.unavailable;
+    cj["runs"] = c.runs;
+    cj["mean_total_slip"] = numberOrNull(c.mean_total_slip);
+    cj["std_total_slip"] = numberOrNull(c.std_total_slip);
+    cj["mean_slip"] = numberOrNull(c.mean_slip);
+    cj["falls"] = c.falls;
+    cj["steps_not_achievable"] = c.steps_not_achievable;
+    nlohmann::json runs = nlohmann::json::array();
+    for (const EvaluationRun& r : c.per_run) {
+      nlohmann::json rj = {{"run", r.run},
+                           {"terrain_seed", r.terrain_seed},
+                           {"walk_seed", r.walk_seed},
+                           {"total_slip", r.total_slip},
+                           {"mean_slip", numberOrNull(r.mean_slip)},
+                           {"slip_samples", r.slip_samples},
+                           {"fell", r.fell},
+                           {"completed", r.completed},
+                           {"steps_not_achievable", r.steps_not_achievable},
+                           {"distance_m", r.distance},
+                           {"heading_error_deg", r.heading_error * kRadToDeg},
+                           {"max_orientation_error_deg", r.max_orientation_error * kRadToDeg},
+                           {"wall_time_s", r.wall_time}};
+      if (!r.error.empty()) rj["error"] = r.error;
+      runs.push_back(std::move(rj));
+    }
+    cj["per_run"] = std::move(runs);
+    conditions.push_back(std::move(cj));
+  }
+  j["conditions"] = std::move(conditions);
+  writeFileAtomically(dir / (stem + ".json"), j.dump(2) + "\n");
+}
+
+}  // namespace foothold

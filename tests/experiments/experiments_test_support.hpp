@@ -1,0 +1,84 @@
+// Helpers of the experiments tests: a scratch directory per test, whole-file
+// reads, running the built `foothold` tool, and small protocols that keep the
+// simulated walks short.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "foothold/experiments/collection_protocol.hpp"
+
+namespace foothold::testing_support {
+
+namespace fs = std::filesystem;
+
+/// A fresh directory named after the running test, removed afterwards.
+class ScratchDirectory : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("foothold_exp_" + std::to_string(::getpid()) + "_" +
+                                        info->test_suite_name() + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+inline std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct CliResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+/// Runs the built tool with `arguments` (shell syntax).
+inline CliResult runCli(const std::string& arguments) {
+  const std::string command = std::string(FOOTHOLD_CLI_PATH) + " " + arguments + " 2>&1";
+  CliResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+    result.output += buffer.data();
+  }
+  const int status = pclose(pipe);
+  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  return result;
+}
+
+/// A random-strategy protocol of `trials` short walks (0.12 m: three body steps).
+inline CollectionProtocol smallRandomProtocol(std::size_t trials, std::uint64_t seed = 7) {
+  CollectionProtocol p = defaultCollectionProtocol(CollectionStrategy::kRandom);
+  p.trials = trials;
+  p.seed = seed;
+  p.random.distance = 0.12;
+  return p;
+}
+
+/// A primitive sweep of one kind at one height and yaw (two trials: the tripods).
+inline CollectionProtocol smallPrimitiveProtocol(PrimitiveKind kind, double height, double yaw_deg,
+                                                 std::uint64_t seed = 7) {
+  CollectionProtocol p = defaultCollectionProtocol(CollectionStrategy::kPrimitives);
+  p.seed = seed;
+  p.primitives.kinds = {kind};
+  p.primitives.heights = {height};
+  p.primitives.yaws_deg = {yaw_deg};
+  return p;
+}
+
+}  // namespace foothold::testing_support
