@@ -18,10 +18,11 @@ max_reach_depth: 0.05        # deepest search below the expected foothold [m], (
 press_depth: 0.002           # after contact the target is pressed this much further [m], [0, 0.01]
 adjust_speed: 0.2            # move over a foothold chosen after the swing [m/s], (0, 2]
 adjust_clearance: 0.01       # lift over the terrain during that move [m], [0, 0.05]
-swing_margin: 0.01           # before-swing: clearance over the mapped terrain [m], [0, 0.1]
+swing_margin: 0.01           # swing clearance over the mapped terrain [m], [0, 0.1]
+swing_over_mapped_terrain: true  # end-of-swing: raise the swing over mapped terrain on its path (true/false)
 select_at: end-of-swing      # end-of-swing (the paper's timing) or before-swing
 
-trunk_terrain_clearance: 0   # > 0: keep the trunk underside this far above the mapped terrain under it [m], [0, 0.1]; 0 = off
+trunk_terrain_clearance: 0.02  # > 0: keep the trunk underside this far above the mapped terrain under it [m], [0, 0.1]; 0 = off
 height_rate: 0.05            # largest speed of the commanded trunk height [m/s], (0, 1]
 height_search_step: 0.01     # trunk-height step when no foothold is acceptable [m], (0, 0.05]
 levelling_gain: 2.0          # integral gain of roll/pitch levelling [1/s], [0, 50]; 0 = off

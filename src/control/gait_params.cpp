@@ -130,6 +130,15 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
     if (key == "trunk_height") {
       p.trunk_height = asNumber(entry.second, key);
       known = true;
+    } else if (key == "swing_over_mapped_terrain") {
+      if (!entry.second.IsScalar()) throw InputError(prefix + key + ": must be true or false");
+      try {
+        p.swing_over_mapped_terrain = entry.second.as<bool>();
+      } catch (const YAML::Exception&) {
+        throw InputError(prefix + key + ": must be true or false, got '" + entry.second.Scalar() +
+                         "'");
+      }
+      known = true;
     } else if (key == "select_at") {
       if (!entry.second.IsScalar()) throw InputError(prefix + key + ": must be a string");
       try {

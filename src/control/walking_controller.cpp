@@ -21,6 +21,9 @@ constexpr double kTravelStart = 0.1;
 constexpr double kTravelEnd = 0.9;
 // A chosen foothold closer than this to the nominal one needs no adjust move [m].
 constexpr double kSameFoothold = 1e-3;
+// Margin around the trunk's footprint when the body height keeps it clear of
+// the terrain under it [m].
+constexpr double kTrunkFootprintMargin = 0.02;
 
 // Minimum-jerk blend 0 → 1 of s ∈ [0, 1].
 double minimumJerk(double s) {
@@ -298,6 +301,8 @@ void WalkingController::beginHalfCycle(const RobotSensors& sensors) {
     if (gait_.select_at == FootholdTiming::kBeforeSwing) {
       leg.apex = std::max(std::max(leg.from.z(), leg.to.z()) + 0.5 * gait_.step_height,
                           clearanceAlong(leg.from, leg.to, radius + gait_.swing_margin));
+    } else if (gait_.swing_over_mapped_terrain) {
+      leg.apex = std::max(leg.apex, clearanceAlong(leg.from, leg.to, radius + gait_.swing_margin));
     }
     leg.move_start = t;
     leg.move_duration = 0.5 * gait_.cycle_time;
@@ -312,15 +317,19 @@ void WalkingController::planApproach(Leg& leg, const Eigen::Vector3d& foothold) 
 }
 
 double WalkingController::terrainUnderTrunk(const Eigen::Vector2d& xy, double yaw) const {
-  // Highest known terrain under the trunk's footprint, sampled every 1 cm.
+  // Highest known terrain under the trunk's footprint grown by
+  // kTrunkFootprintMargin on every side, sampled every 1 cm: the trunk drifts
+  // from its commanded path by a few centimetres when feet slip.
   const Eigen::Vector3d& size = model_->trunk().size;
-  const int nx = static_cast<int>(std::ceil(size.x() / 0.01)) + 1;
-  const int ny = static_cast<int>(std::ceil(size.y() / 0.01)) + 1;
+  const double length = size.x() + 2.0 * kTrunkFootprintMargin;
+  const double width = size.y() + 2.0 * kTrunkFootprintMargin;
+  const int nx = static_cast<int>(std::ceil(length / 0.01)) + 1;
+  const int ny = static_cast<int>(std::ceil(width / 0.01)) + 1;
   double highest = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < nx; ++i) {
     for (int j = 0; j < ny; ++j) {
-      const Eigen::Vector2d local(size.x() * (static_cast<double>(i) / (nx - 1) - 0.5),
-                                  size.y() * (static_cast<double>(j) / (ny - 1) - 0.5));
+      const Eigen::Vector2d local(length * (static_cast<double>(i) / (nx - 1) - 0.5),
+                                  width * (static_cast<double>(j) / (ny - 1) - 0.5));
       const double z = provider_->terrainHeight(xy + rotate(yaw, local));
       if (std::isfinite(z)) highest = std::max(highest, z);
     }
@@ -330,15 +339,23 @@ double WalkingController::terrainUnderTrunk(const Eigen::Vector2d& xy, double ya
 
 double WalkingController::clearanceAlong(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                                          double margin) const {
-  // Highest known terrain under the straight horizontal path, sampled every 5 mm.
+  // Highest known terrain under the band the foot sphere sweeps along the
+  // straight horizontal path (centre line and both rims), sampled every 5 mm:
+  // a stone beside the centre line still catches the sphere.
   const Eigen::Vector2d a = from.head<2>();
   const Eigen::Vector2d b = to.head<2>();
-  const int samples = std::max(2, static_cast<int>(std::ceil((b - a).norm() / 0.005)) + 1);
+  const double length = (b - a).norm();
+  Eigen::Vector2d across = Eigen::Vector2d::Zero();
+  if (length > 1e-9) across = Eigen::Vector2d(-(b - a).y(), (b - a).x()) / length;
+  const double radius = model_->leg().foot.radius;
+  const int samples = std::max(2, static_cast<int>(std::ceil(length / 0.005)) + 1);
   double highest = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < samples; ++k) {
-    const double z =
-        provider_->terrainHeight(a + (b - a) * (static_cast<double>(k) / (samples - 1)));
-    if (std::isfinite(z)) highest = std::max(highest, z);
+    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / (samples - 1));
+    for (double side : {0.0, -radius, radius}) {
+      const double z = provider_->terrainHeight(p + side * across);
+      if (std::isfinite(z)) highest = std::max(highest, z);
+    }
   }
   return std::isfinite(highest) ? highest + margin : -std::numeric_limits<double>::infinity();
 }

@@ -66,16 +66,24 @@ struct GaitParams {
   double adjust_speed = 0.2;
   /// Lift over the terrain during that move [m], [0, 0.05].
   double adjust_clearance = 0.01;
-  /// Before-swing timing: the swing clears the mapped terrain along its path
-  /// by this much (foot surface above terrain) [m], [0, 0.1].
+  /// The swing clears the mapped terrain along its path by this much (foot
+  /// surface above terrain) [m], [0, 0.1]: with before-swing timing always,
+  /// with end-of-swing timing when swing_over_mapped_terrain is on.
   double swing_margin = 0.01;
+  /// End-of-swing timing: raise the swing apex over the mapped terrain
+  /// between lift-off and the nominal foothold (not in the paper, whose
+  /// swing height is fixed: on stones taller than step_height the swing foot
+  /// then catches a stone's side and the stance feet slide).
+  bool swing_over_mapped_terrain = true;
   FootholdTiming select_at = FootholdTiming::kEndOfSwing;
 
   /// When > 0, the trunk's underside is also kept at least this far above
-  /// the highest mapped terrain under the trunk on each half-cycle's path
-  /// (not in the paper, whose body height follows the footholds only) [m],
-  /// [0, 0.1]; 0 = off.
-  double trunk_terrain_clearance = 0.0;
+  /// the highest mapped terrain under the trunk (its footprint grown by 2 cm)
+  /// at the start and end of each half-cycle, within the model's largest
+  /// clearance (not in the paper, whose body height follows the footholds
+  /// only: on the rocky scene the trunk then came down on stones its feet had
+  /// walked around) [m], [0, 0.1]; 0 = off.
+  double trunk_terrain_clearance = 0.02;
   /// Largest speed of the commanded trunk height [m/s], (0, 1].
   double height_rate = 0.05;
   /// Step of the trunk-height search when no foothold is acceptable [m], (0, 0.05].
