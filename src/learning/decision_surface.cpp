@@ -87,13 +87,19 @@ void FitOptions::validate() const {
 }
 
 DecisionSurface::DecisionSurface(TrainingPoints points, PolynomialBasis basis,
-                                 std::vector<double> coefficients, FitStatistics statistics)
+                                 std::vector<double> coefficients, FitStatistics statistics,
+                                 bool clamp)
     : points_(std::move(points)),
       inputs_(points_.inputs),
       basis_(std::move(basis)),
       coefficients_(std::move(coefficients)),
       statistics_(statistics),
+      clamp_(clamp),
       input_count_(static_cast<int>(inputs_.size())) {
+  if (points_.slip.size() > 0) {
+    prediction_lower_ = points_.slip.minCoeff();
+    prediction_upper_ = points_.slip.maxCoeff();
+  }
   for (int i = 0; i < input_count_; ++i) {
     const auto s = static_cast<std::size_t>(i);
     const double lower = points_.lower[i];
@@ -181,8 +187,9 @@ DecisionSurface DecisionSurface::fit(const TrainingPoints& points, const FitOpti
   statistics.terms = static_cast<int>(m);
   statistics.rank = static_cast<int>(rank);
   statistics.condition_number = condition;
+  // The statistics describe the polynomial itself: computed unclamped.
   DecisionSurface surface(points, std::move(basis), std::vector<double>(c.data(), c.data() + m),
-                          statistics);
+                          statistics, false);
   double squares = 0.0;
   double worst = 0.0;
   for (Eigen::Index p = 0; p < n; ++p) {
@@ -194,6 +201,7 @@ DecisionSurface DecisionSurface::fit(const TrainingPoints& points, const FitOpti
   }
   surface.statistics_.rms_residual = std::sqrt(squares / static_cast<double>(n));
   surface.statistics_.max_abs_residual = worst;
+  surface.clamp_ = options.clamp_to_training_range;
   return surface;
 }
 
@@ -203,8 +211,8 @@ double DecisionSurface::evaluate(std::span<const double> x) const noexcept {
     const auto s = static_cast<std::size_t>(i);
     u[s] = (x[s] - mid_[s]) * inverse_half_range_[s];
   }
-  return basis_.combine(coefficients_,
-                        std::span<const double>(u.data(), static_cast<std::size_t>(input_count_)));
+  return clampPrediction(basis_.combine(
+      coefficients_, std::span<const double>(u.data(), static_cast<std::size_t>(input_count_))));
 }
 
 void DecisionSurface::evaluate(std::span<const TerrainCoefficients> k,
@@ -230,6 +238,10 @@ void DecisionSurface::evaluateColumns(const std::array<const double*, kMaxTerrai
   args.lower = accept_lower_;
   args.upper = accept_upper_;
   basis_.combineColumns(coefficients_, args, count, out, inside);
+  if (clamp_) {
+    for (std::size_t p = 0; p < count; ++p)
+      out[p] = clampPrediction(out[p]);
+  }
 }
 
 bool DecisionSurface::inBounds(std::span<const double> x) const noexcept {

@@ -106,6 +106,7 @@ std::string DecisionSurface::toJson() const {
   }
   doc["exponents"] = exponents;
   doc["coefficients"] = coefficients_;
+  doc["prediction_clamp"] = clamp_ ? "training_range" : "none";
   doc["fit"] = {{"points", statistics_.points},
                 {"terms", statistics_.terms},
                 {"rank", statistics_.rank},
@@ -154,7 +155,17 @@ DecisionSurface DecisionSurface::fromJson(std::string_view text, const std::stri
                      " was written by a newer foothold; this build reads versions up to " +
                      std::to_string(kDecisionSurfaceFormatVersion));
   }
-  r.integer(version, "format_version", 1, kDecisionSurfaceFormatVersion);
+  const long long format_version =
+      r.integer(version, "format_version", 1, kDecisionSurfaceFormatVersion);
+  bool clamp = false;  // version 1 had no clamp
+  if (format_version >= 2) {
+    const json& mode = r.member(doc, "", "prediction_clamp");
+    if (!mode.is_string() ||
+        (mode.get<std::string>() != "training_range" && mode.get<std::string>() != "none")) {
+      r.fail("prediction_clamp", "must be \"training_range\" or \"none\"");
+    }
+    clamp = mode.get<std::string>() == "training_range";
+  }
   const json& kind = r.member(doc, "", "kind");
   if (!kind.is_string() || kind.get<std::string>() != kKind) {
     r.fail("kind", "must be \"" + std::string(kKind) + "\"");
@@ -256,7 +267,8 @@ DecisionSurface DecisionSurface::fromJson(std::string_view text, const std::stri
     points.counts.push_back(static_cast<int>(
         r.integer(count, "training_points.counts", 1, std::numeric_limits<int>::max())));
   }
-  return DecisionSurface(std::move(points), std::move(basis), std::move(coefficients), statistics);
+  return DecisionSurface(std::move(points), std::move(basis), std::move(coefficients), statistics,
+                         clamp);
 }
 
 }  // namespace foothold

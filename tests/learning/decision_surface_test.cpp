@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -87,7 +88,11 @@ TEST(DecisionSurface, DiscretisedFitFollowsTheTrend) {
   const auto truth = knownSlipPolynomial(3);
   const SampleSet samples = makeSyntheticSamples(20000, kNoise, truth);
   const TrainingPoints bins = discretiseSamples(samples, kK1K2K3, {8});
-  const DecisionSurface s = DecisionSurface::fit(bins, {3});
+  // The bare polynomial: the trend reaches beyond the bin means at the box's
+  // corners, where the clamp would (rightly) stop it.
+  FitOptions options{3};
+  options.clamp_to_training_range = false;
+  const DecisionSurface s = DecisionSurface::fit(bins, options);
   EXPECT_EQ(s.statistics().points, bins.size());
   EXPECT_EQ(s.trainingPoints().bins_per_axis, 8);
   for (const auto& k : probePoints(500))
@@ -298,6 +303,90 @@ TEST(DecisionSurface, RejectsBadOptionsAndMalformedPoints) {
   broken = points;
   broken.counts.pop_back();
   EXPECT_THROW((void)DecisionSurface::fit(broken, {2}), InputError);
+}
+
+// Training points along K1 with slip a step from 0.05 to 1.0: a least-squares
+// cubic through a step overshoots on both sides (to −0.08 and 1.06), and the
+// clamp must hold every prediction inside [min, max] of the bin means while
+// leaving the bare polynomial's statistics and in-range predictions alone.
+TrainingPoints stepPoints() {
+  TrainingPoints p;
+  p.inputs = {TerrainInput::kK1};
+  const std::vector<double> k1 = {-0.1, -0.08, -0.06, -0.04, -0.02, 0.0, 0.04, 0.1};
+  p.x.resize(static_cast<Eigen::Index>(k1.size()), 1);
+  p.slip.resize(static_cast<Eigen::Index>(k1.size()));
+  for (std::size_t i = 0; i < k1.size(); ++i) {
+    p.x(static_cast<Eigen::Index>(i), 0) = k1[i];
+    p.slip[static_cast<Eigen::Index>(i)] = k1[i] < 0.03 ? 0.05 : 1.0;
+    p.counts.push_back(1);
+  }
+  p.lower = Eigen::VectorXd::Constant(1, -0.1);
+  p.upper = Eigen::VectorXd::Constant(1, 0.1);
+  p.sample_count = k1.size();
+  return p;
+}
+
+TEST(DecisionSurface, PredictionsAreClampedToTheTrainingSlipRange) {
+  const TrainingPoints points = stepPoints();
+  FitOptions bare;
+  bare.degree = 3;
+  bare.clamp_to_training_range = false;
+  FitOptions clamped = bare;
+  clamped.clamp_to_training_range = true;
+  const DecisionSurface a = DecisionSurface::fit(points, bare);
+  const DecisionSurface b = DecisionSurface::fit(points, clamped);
+  EXPECT_FALSE(a.clampsPredictions());
+  ASSERT_TRUE(b.clampsPredictions());
+  EXPECT_DOUBLE_EQ(b.predictionLower(), 0.05);
+  EXPECT_DOUBLE_EQ(b.predictionUpper(), 1.0);
+  // The statistics are those of the bare polynomial in both.
+  EXPECT_EQ(a.statistics().rms_residual, b.statistics().rms_residual);
+  int below = 0;
+  for (double k1 = -0.1; k1 <= 0.1; k1 += 0.001) {
+    const TerrainCoefficients k{k1, 0.0, 0.0, 0.0};
+    const double p = a.evaluate(k);
+    const double q = b.evaluate(k);
+    EXPECT_GE(q, 0.05);
+    EXPECT_LE(q, 1.0);
+    if (p < 0.0) ++below;
+    EXPECT_EQ(q, std::clamp(p, 0.05, 1.0)) << "K1 = " << k1;
+  }
+  EXPECT_GT(below, 0) << "the bare cubic should predict negative slip somewhere";
+  // NaN stays NaN; the column path clamps bit-identically.
+  EXPECT_TRUE(std::isnan(b.evaluate(TerrainCoefficients{std::nan(""), 0.0, 0.0, 0.0})));
+  std::vector<double> k1s;
+  for (int i = 0; i <= 40; ++i)
+    k1s.push_back(-0.1 + 0.005 * i);
+  std::vector<double> out(k1s.size());
+  b.evaluateColumns({k1s.data(), nullptr, nullptr, nullptr}, k1s.size(), out.data());
+  for (std::size_t i = 0; i < k1s.size(); ++i) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(out[i]),
+              std::bit_cast<std::uint64_t>(b.evaluate(TerrainCoefficients{k1s[i], 0, 0, 0})));
+  }
+}
+
+TEST(DecisionSurface, TheClampSurvivesJsonAndVersionOneFilesLoadUnclamped) {
+  const DecisionSurface b = DecisionSurface::fit(stepPoints(), FitOptions{3});
+  ASSERT_TRUE(b.clampsPredictions());
+  const DecisionSurface back = DecisionSurface::fromJson(b.toJson(), "s.json");
+  EXPECT_TRUE(back.clampsPredictions());
+  EXPECT_EQ(back.evaluate(TerrainCoefficients{0.1, 0, 0, 0}),
+            b.evaluate(TerrainCoefficients{0.1, 0, 0, 0}));
+  auto doc = nlohmann::json::parse(b.toJson());
+  EXPECT_EQ(doc["prediction_clamp"], "training_range");
+  doc["prediction_clamp"] = "sometimes";
+  EXPECT_NE(errorOf([&] {
+              (void)DecisionSurface::fromJson(doc.dump(), "s.json");
+            }).find("prediction_clamp"),
+            std::string::npos);
+  doc.erase("prediction_clamp");
+  EXPECT_NE(errorOf([&] {
+              (void)DecisionSurface::fromJson(doc.dump(), "s.json");
+            }).find("missing key 'prediction_clamp'"),
+            std::string::npos);
+  doc["format_version"] = 1;  // written before the clamp existed
+  const DecisionSurface old = DecisionSurface::fromJson(doc.dump(), "s.json");
+  EXPECT_FALSE(old.clampsPredictions());
 }
 
 class SurfaceJson : public ::testing::Test {

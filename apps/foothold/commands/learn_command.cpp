@@ -21,6 +21,7 @@ struct LearnOptions {
   int bins = DiscretiserParams{}.bins_per_axis;
   int degree = FitOptions{}.degree;
   std::string solver = "qr";
+  std::string clamp = "training-range";
   std::string out;
 };
 
@@ -38,6 +39,13 @@ void runLearn(const LearnOptions& o) {
     fit.solver = LeastSquaresSolver::kSvd;
   } else {
     throw InputError("--solver: '" + o.solver + "' is not one of qr, svd");
+  }
+  if (o.clamp == "training-range") {
+    fit.clamp_to_training_range = true;
+  } else if (o.clamp == "none") {
+    fit.clamp_to_training_range = false;
+  } else {
+    throw InputError("--clamp: '" + o.clamp + "' is not one of training-range, none");
   }
   fit.validate();
   DiscretiserParams bins;
@@ -66,9 +74,14 @@ void runLearn(const LearnOptions& o) {
       "  max |residual|    {:.6g}\n"
       "  condition number  {:.6g}\n"
       "  training bounds   {}\n"
+      "  predictions       {}\n"
       "wrote {}\n",
       fit.degree, formatInputList(inputs), samples.size(), bins.bins_per_axis, points.size(),
       s.points, s.terms, s.rank, s.rms_residual, s.max_abs_residual, s.condition_number, bounds,
+      surface.clampsPredictions()
+          ? fmt::format("clamped to the training slip range [{:.6g}, {:.6g}]",
+                        surface.predictionLower(), surface.predictionUpper())
+          : std::string("not clamped (the bare polynomial)"),
       o.out);
 }
 
@@ -91,6 +104,9 @@ void addLearnCommand(CLI::App& app) {
   sub->add_option("--degree", options->degree, "Total degree of the polynomial (default 3).");
   sub->add_option("--solver", options->solver,
                   "Least-squares solver: qr (column-pivoting QR, default) or svd.");
+  sub->add_option("--clamp", options->clamp,
+                  "Prediction clamp: training-range (default: P is limited to the smallest and "
+                  "largest training-point slip) or none (the bare polynomial).");
   sub->add_option("--out", options->out, "Output decision surface (.json).")->required();
   sub->callback([options] { runLearn(*options); });
 }

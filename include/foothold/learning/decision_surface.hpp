@@ -10,6 +10,14 @@
 // (too few points, an input that never varies, …) is an InputError, not a
 // garbage fit.
 //
+// Predictions are clamped, by default, to the range of slip the surface was
+// fitted to (the smallest and largest training-point mean): a polynomial
+// between and beyond sparse bins is no evidence, and a selector that
+// minimises P would otherwise seek its artefacts — the rocky scene showed a
+// cubic predicting slip −2.3 on stone flanks where no bin lay, so the learned
+// planner stepped on stones twice as often as the nominal gait
+// (docs/learning.md, "Prediction range").
+//
 // A DecisionSurface is immutable once fitted (the "Model" of the Model/Data
 // split) and safe to share between threads. Evaluation allocates nothing. It
 // keeps the points it was fitted to and the fit statistics, and saves to and
@@ -34,7 +42,8 @@
 namespace foothold {
 
 /// JSON format version written by save(); load() reads versions 1..this.
-inline constexpr int kDecisionSurfaceFormatVersion = 1;
+/// Version 2 added "prediction_clamp"; version-1 files load unclamped.
+inline constexpr int kDecisionSurfaceFormatVersion = 2;
 
 /// How the least-squares problem is solved.
 enum class LeastSquaresSolver {
@@ -49,6 +58,9 @@ struct FitOptions {
   /// A pivot (QR) or singular value (SVD) below rank_tolerance times the
   /// largest counts as zero; the design must have full rank above it.
   double rank_tolerance = 1e-10;
+  /// Clamp predictions to [min, max] of the training points' slip (see the
+  /// header comment); false evaluates the bare polynomial everywhere.
+  bool clamp_to_training_range = true;
 
   /// InputError naming the value when out of range.
   void validate() const;
@@ -99,8 +111,8 @@ class DecisionSurface {
            mid_[static_cast<std::size_t>(i)]) *
           inverse_half_range_[static_cast<std::size_t>(i)];
     }
-    return basis_.combine(
-        coefficients_, std::span<const double>(u.data(), static_cast<std::size_t>(input_count_)));
+    return clampPrediction(basis_.combine(
+        coefficients_, std::span<const double>(u.data(), static_cast<std::size_t>(input_count_))));
   }
   /// P at the values of the chosen inputs, in inputs() order (x.size() == inputs().size()).
   [[nodiscard]] double evaluate(std::span<const double> x) const noexcept;
@@ -143,16 +155,31 @@ class DecisionSurface {
   /// The points the surface was fitted to (bins, or raw samples).
   [[nodiscard]] const TrainingPoints& trainingPoints() const noexcept { return points_; }
   [[nodiscard]] const FitStatistics& statistics() const noexcept { return statistics_; }
+  /// True when predictions are clamped to [predictionLower(), predictionUpper()].
+  [[nodiscard]] bool clampsPredictions() const noexcept { return clamp_; }
+  /// Smallest and largest training-point slip (the clamp range).
+  [[nodiscard]] double predictionLower() const noexcept { return prediction_lower_; }
+  [[nodiscard]] double predictionUpper() const noexcept { return prediction_upper_; }
 
  private:
   DecisionSurface(TrainingPoints points, PolynomialBasis basis, std::vector<double> coefficients,
-                  FitStatistics statistics);
+                  FitStatistics statistics, bool clamp);
+
+  // NaN stays NaN (both comparisons are false).
+  [[nodiscard]] double clampPrediction(double p) const noexcept {
+    if (!clamp_) return p;
+    return p < prediction_lower_ ? prediction_lower_
+                                 : (p > prediction_upper_ ? prediction_upper_ : p);
+  }
 
   TrainingPoints points_;
   std::vector<TerrainInput> inputs_;
   PolynomialBasis basis_;
   std::vector<double> coefficients_;
   FitStatistics statistics_;
+  bool clamp_ = false;
+  double prediction_lower_ = 0.0;
+  double prediction_upper_ = 0.0;
   // Precomputed from the bounds so that evaluation is a multiply per input.
   int input_count_ = 0;
   std::array<int, kMaxTerrainInputs> input_index_{};
