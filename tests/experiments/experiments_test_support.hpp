@@ -15,6 +15,7 @@
 #include <string>
 
 #include "foothold/experiments/collection_protocol.hpp"
+#include "support/cli_runner.hpp"
 
 namespace foothold::testing_support {
 
@@ -41,25 +42,8 @@ inline std::string readFile(const fs::path& path) {
   return text.str();
 }
 
-struct CliResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-/// Runs the built tool with `arguments` (shell syntax).
-inline CliResult runCli(const std::string& arguments) {
-  const std::string command = std::string(FOOTHOLD_CLI_PATH) + " " + arguments + " 2>&1";
-  CliResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
-    result.output += buffer.data();
-  }
-  const int status = pclose(pipe);
-  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-  return result;
-}
+using test_support::CliResult;
+using test_support::runCli;
 
 /// A random-strategy protocol of `trials` short walks (0.12 m: three body steps).
 inline CollectionProtocol smallRandomProtocol(std::size_t trials, std::uint64_t seed = 7) {

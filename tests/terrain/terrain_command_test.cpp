@@ -12,30 +12,15 @@
 
 #include "foothold/grid/map_io.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
+#include "support/cli_runner.hpp"
 
 namespace foothold {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-RunResult runCli(const std::string& arguments) {
-  const std::string command = std::string(FOOTHOLD_CLI_PATH) + " " + arguments + " 2>&1";
-  RunResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
-    result.output += buffer.data();
-  }
-  const int status = pclose(pipe);
-  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-  return result;
-}
+using RunResult = test_support::CliResult;
+using test_support::runCli;
 
 class TerrainCommand : public ::testing::Test {
  protected:

@@ -1,0 +1,35 @@
+// Running the built `foothold` tool from a test: one place for the pipe,
+// the exit status and the captured output, so every CLI test checks the
+// tool the same way (FOOTHOLD_CLI_PATH is set by tests/CMakeLists.txt).
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace foothold::test_support {
+
+/// Exit status and the combined standard output and error of one run.
+struct CliResult {
+  int exit_code = -1;  ///< -1 when the tool did not exit normally
+  std::string output;  ///< stdout and stderr, interleaved
+};
+
+/// Runs `foothold <arguments>` through the shell (arguments as written).
+inline CliResult runCli(const std::string& arguments) {
+  const std::string command = std::string(FOOTHOLD_CLI_PATH) + " " + arguments + " 2>&1";
+  CliResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+    result.output += buffer.data();
+  }
+  const int status = pclose(pipe);
+  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  return result;
+}
+
+}  // namespace foothold::test_support
