@@ -172,6 +172,9 @@ double meanTilt(const WalkResult& r) {
 TEST(WalkRunTest, ImuLevellingKeepsTheTrunkLevelOnASideSlope) {
   // Walking along a 10° slope that rises to the left.
   WalkSetup setup = setupFor(plane(1.0, 10.0, 90.0), "forward 0.2", 2);
+  // The levelling alone: the trunk-over-terrain rule would also raise the
+  // trunk by the slope across its grown footprint and change the legs' load.
+  setup.gait.trunk_terrain_clearance = 0.0;
   const WalkResult levelled = runWalk(setup);
   setup.gait.levelling_gain = 0.0;
   const WalkResult unlevelled = runWalk(setup);

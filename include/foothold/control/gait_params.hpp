@@ -83,7 +83,7 @@ struct GaitParams {
   /// clearance (not in the paper, whose body height follows the footholds
   /// only: on the rocky scene the trunk then came down on stones its feet had
   /// walked around) [m], [0, 0.1]; 0 = off.
-  double trunk_terrain_clearance = 0.02;
+  double trunk_terrain_clearance = 0.03;
   /// Largest speed of the commanded trunk height [m/s], (0, 1].
   double height_rate = 0.05;
   /// Step of the trunk-height search when no foothold is acceptable [m], (0, 0.05].
