@@ -53,7 +53,7 @@ function(foothold_add_module name)
 endfunction()
 
 # Modules in layer order (DESIGN.md §2): each depends only on earlier ones.
-foreach(module core grid terrain mapping features learning robot selection control sim experiments)
+foreach(module core grid terrain mapping features learning robot selection control sim experiments viewer)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
   endif()

@@ -19,5 +19,7 @@ void addMergeCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
 void addScenarioCommand(CLI::App& app);
 void addReproduceCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 
 }  // namespace foothold::cli

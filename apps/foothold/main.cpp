@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   addEvaluateCommand(app);
   addScenarioCommand(app);
   addReproduceCommand(app);
+  addViewCommand(app);
+  addRenderCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -131,10 +131,58 @@ class MappedProvider final : public FootholdProvider {
   SensorMapping* mapping_;
 };
 
+// Records every foothold search's window for the viewer: the inner
+// provider answers, then the planner's workspace of that search is copied.
+// Only runs with WalkSetup::record_scene get this wrapper.
+class RecordingProvider final : public FootholdProvider {
+ public:
+  RecordingProvider(FootholdProvider& inner, const PlannerFootholdProvider& planner,
+                    const HeightGrid& map, const HexapodSimulation& sim, WalkRecording& recording)
+      : inner_(&inner), planner_(&planner), map_(&map), sim_(&sim), recording_(&recording) {}
+  [[nodiscard]] std::string_view name() const noexcept override { return inner_->name(); }
+  ProvidedFoothold choose(const FootholdRequest& request) override {
+    const ProvidedFoothold answer = inner_->choose(request);
+    const SelectionWorkspace& w = planner_->lastWorkspace();
+    RecordedSearch search;
+    search.time = sim_->time();
+    search.leg = request.leg;
+    search.nominal = request.nominal_xy;
+    search.first = w.features.first;
+    search.size = w.size();
+    search.q.assign(w.q.begin(), w.q.end());
+    search.exclusion.reserve(w.exclusion.size());
+    for (ExclusionReason e : w.exclusion)
+      search.exclusion.push_back(static_cast<std::uint8_t>(e));
+    if (answer.found) {
+      if (const auto cell = cellContaining(map_->geometry(), answer.position.head<2>())) {
+        const int r = cell->row - search.first.row;
+        const int c = cell->col - search.first.col;
+        if (r >= 0 && r < search.size && c >= 0 && c < search.size)
+          search.chosen = r * search.size + c;
+      }
+    }
+    recording_->searches.push_back(std::move(search));
+    return answer;
+  }
+  [[nodiscard]] double terrainHeight(const Eigen::Vector2d& xy) const override {
+    return inner_->terrainHeight(xy);
+  }
+
+ private:
+  FootholdProvider* inner_;
+  const PlannerFootholdProvider* planner_;
+  const HeightGrid* map_;
+  const HexapodSimulation* sim_;
+  WalkRecording* recording_;
+};
+
 void validateSetup(const WalkSetup& setup) {
   if (setup.path.empty()) throw InputError("walk: the path has no segment");
   if (!(std::isfinite(setup.trajectory_rate) && setup.trajectory_rate > 0.0)) {
     throw InputError("walk: trajectory_rate must be > 0");
+  }
+  if (setup.record_scene && !(std::isfinite(setup.recording_rate) && setup.recording_rate > 0.0)) {
+    throw InputError("walk: recording_rate must be > 0");
   }
   setup.gait.validate();
   setup.sim.validate();
@@ -235,6 +283,16 @@ WalkResult runWalk(const WalkSetup& setup) {
   FootholdProvider* provider = &planner_provider;
   if (mapping) provider = &mapped.emplace(planner_provider, *mapping);
   result.planner = std::string(planner->name());
+  std::optional<RecordingProvider> recording_provider;
+  if (setup.record_scene) {
+    WalkRecording& rec = result.recording.emplace();
+    rec.frame_rate = setup.recording_rate;
+    rec.planner = result.planner;
+    rec.map_source = std::string(toString(setup.map_source));
+    rec.shapes = sim.bodyShapes();
+    rec.terrain = setup.terrain;
+    provider = &recording_provider.emplace(*provider, planner_provider, *map, sim, rec);
+  }
 
   WalkingController controller(model, setup.gait, planBodySteps(setup.path, setup.gait), *provider);
   controller.start(sim.sensors());
@@ -284,6 +342,23 @@ WalkResult runWalk(const WalkSetup& setup) {
     s.contact = t.foot_contact;
     result.trajectory.push_back(s);
   };
+  const auto record_every = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(1.0 / (setup.recording_rate * dt))));
+  auto recordFrame = [&]() {
+    if (!result.recording) return;
+    const SimulationTruth& t = sim.truth();
+    RecordedFrame& f = result.recording->frames.emplace_back();
+    f.time = t.time;
+    sim.bodyPoses(f.bodies);
+    f.contact = t.foot_contact;
+    f.contact_point = t.contact_point;
+    if (setup.on_recording_frame) setup.on_recording_frame(*result.recording);
+  };
+  if (result.recording) {
+    result.recording->frames.reserve(
+        static_cast<std::size_t>(controller.durationBound() * setup.recording_rate) / 2 + 16);
+  }
+  recordFrame();
   if (setup.record_trajectory) {
     result.trajectory.reserve(
         static_cast<std::size_t>(controller.durationBound() * setup.trajectory_rate) / 2 + 16);
@@ -316,6 +391,11 @@ WalkResult runWalk(const WalkSetup& setup) {
           }
         }
         result.stances.push_back(record);
+        if (result.recording) {
+          result.recording->stances.push_back(RecordedStance{record.leg, record.start_time,
+                                                             record.end_time, record.first_contact,
+                                                             record.last_contact, record.slip});
+        }
       } else if (event.kind == GaitEvent::Kind::kTouchDown) {
         StanceRecord record;
         record.leg = event.leg;
@@ -338,6 +418,7 @@ WalkResult runWalk(const WalkSetup& setup) {
     result.max_orientation_error =
         std::max(result.max_orientation_error, std::hypot(t.roll, t.pitch));
     if (sim.steps() % sample_every == 0) sample();
+    if (sim.steps() % record_every == 0) recordFrame();
     if (sim.steps() % distance_every == 0) addDistance();
     if (mapping) mapping->update(sim.time(), t.trunk_pose);
     if (sim.status() != SimulationStatus::kRunning) {
@@ -350,6 +431,11 @@ WalkResult runWalk(const WalkSetup& setup) {
     }
   }
   if (sim.steps() % sample_every != 0) sample();
+  if (sim.steps() % record_every != 0) recordFrame();
+  if (result.recording && mapping) {
+    mapping->refresh();
+    result.recording->certainty = mapping->certainty();
+  }
   if (sim.steps() % distance_every != 0) addDistance();
 
   const SimulationTruth& end = sim.truth();
@@ -474,6 +560,7 @@ void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
   j["robot"] = setup.model.name();
   j["start"] = {{"x", r.start.x()}, {"y", r.start.y()}, {"yaw_deg", r.start.z() * kRadToDeg}};
   writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
+  if (r.recording) saveWalkRecording(*r.recording, dir / kWalkRecordingFileName);
 }
 
 }  // namespace foothold

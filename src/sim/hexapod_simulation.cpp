@@ -114,6 +114,7 @@ struct HexapodSimulation::World {
     std::array<double, 3> build_angle{};           // joint angle at which the hinge reads 0 [rad]
     std::array<double, 3> noise{};                 // current reference noise [rad]
     std::array<Eigen::Matrix3d, 3> build_frame{};  // segment frames at the build posture
+    std::array<double, 3> length{};                // segment lengths [m]
     dGeomID foot = nullptr;
     Eigen::Vector3d foot_offset = Eigen::Vector3d::Zero();  // in the tibia body frame [m]
     BodyContacts contacts;
@@ -249,6 +250,7 @@ void HexapodSimulation::World::build() {
       leg.hinge[static_cast<std::size_t>(j)] = hinge;
       leg.build_angle[static_cast<std::size_t>(j)] = q0;
       leg.build_frame[static_cast<std::size_t>(j)] = seg.frame;
+      leg.length[static_cast<std::size_t>(j)] = length;
       parent = body;
     }
     // The foot: a sphere on the tibia body, offset to the tibia's tip.
@@ -572,6 +574,36 @@ const SimulationParams& HexapodSimulation::params() const noexcept {
 }
 const HeightGrid& HexapodSimulation::terrain() const noexcept {
   return world_->terrain.grid();
+}
+
+BodyShapes HexapodSimulation::bodyShapes() const noexcept {
+  BodyShapes shapes;
+  shapes.trunk_size = world_->model.trunk().size;
+  shapes.link_radius = kLinkRadius;
+  for (int l = 0; l < kLegCount; ++l) {
+    shapes.link_length[static_cast<std::size_t>(l)] =
+        world_->legs[static_cast<std::size_t>(l)].length;
+  }
+  shapes.foot_radius = world_->model.leg().foot.radius;
+  return shapes;
+}
+
+void HexapodSimulation::bodyPoses(BodyPoses& out) const noexcept {
+  out.trunk = world_->truth.trunk_pose;
+  for (int l = 0; l < kLegCount; ++l) {
+    const auto ls = static_cast<std::size_t>(l);
+    const World::Leg& leg = world_->legs[ls];
+    for (int j = 0; j < 3; ++j) {
+      const auto js = static_cast<std::size_t>(j);
+      Eigen::Isometry3d& pose = out.links[ls][js];
+      // The body frame was identity at the build posture, where the segment
+      // frame was build_frame: body rotation × build_frame is the segment
+      // frame now (x along the segment).
+      pose.linear() = rotationFromOde(dBodyGetRotation(leg.body[js])) * leg.build_frame[js];
+      pose.translation() = toEigen(dBodyGetPosition(leg.body[js]));
+    }
+    out.feet[ls] = world_->truth.foot_centre[ls];
+  }
 }
 
 std::optional<double> HexapodSimulation::castRayDown(const Eigen::Vector2d& xy,

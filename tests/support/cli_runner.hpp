@@ -17,9 +17,11 @@ struct CliResult {
   std::string output;  ///< stdout and stderr, interleaved
 };
 
-/// Runs `foothold <arguments>` through the shell (arguments as written).
-inline CliResult runCli(const std::string& arguments) {
-  const std::string command = std::string(FOOTHOLD_CLI_PATH) + " " + arguments + " 2>&1";
+/// Runs `<prefix> foothold <arguments>` through the shell (both as written;
+/// the prefix may set environment variables or name a wrapper such as
+/// xvfb-run).
+inline CliResult runCli(const std::string& arguments, const std::string& prefix = "") {
+  const std::string command = prefix + " " + FOOTHOLD_CLI_PATH + " " + arguments + " 2>&1";
   CliResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;

@@ -3,13 +3,16 @@
 // (docs/walk.md). The run itself is foothold::runWalk (experiments).
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstdint>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -20,6 +23,8 @@
 #include "foothold/robot/hexapod_yaml.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 #include "foothold/terrain/terrain_kind.hpp"
+#include "foothold/viewer/live_recording.hpp"
+#include "foothold/viewer/viewer_app.hpp"
 
 namespace foothold::cli {
 namespace {
@@ -37,8 +42,46 @@ struct WalkOptions {
   std::string gait;
   std::string start;
   std::string out;
+  bool view = false;
+  std::string screenshot;
+  int after_frames = 30;
   CLI::Option* seed_option = nullptr;
 };
+
+// --view: the walk runs in a worker thread, paced to real time while the
+// window is open, and the viewer follows the recording as it grows.
+WalkResult runWalkWithViewer(WalkSetup& setup, const ViewerOptions& viewer) {
+  LiveRecording live;
+  const auto wall_start = std::chrono::steady_clock::now();
+  setup.on_recording_frame = [&live, wall_start](const WalkRecording& growing) {
+    live.publish(growing);
+    if (live.viewer_closed) return;
+    const auto due = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(growing.frames.back().time));
+    std::this_thread::sleep_until(due);
+  };
+  WalkResult result;
+  std::exception_ptr walk_error;
+  std::thread walk([&] {
+    try {
+      result = runWalk(setup);
+      live.finish("walk finished: " + std::string(result.completed ? "completed" : "ended"));
+    } catch (...) {
+      walk_error = std::current_exception();
+      live.finish("walk failed");
+    }
+  });
+  try {
+    runLiveViewer(live, viewer);
+  } catch (const std::exception& e) {
+    // No window (no display): the walk still runs and writes its files.
+    live.viewer_closed = true;
+    std::cerr << "foothold: warning: " << e.what() << "; the walk goes on without the viewer\n";
+  }
+  walk.join();
+  if (walk_error) std::rethrow_exception(walk_error);
+  return result;
+}
 
 void runWalkCommand(const WalkOptions& o) {
   WalkSetup setup;
@@ -68,7 +111,11 @@ void runWalkCommand(const WalkOptions& o) {
     throw InputError("--out: cannot create directory '" + o.out + "'");
   }
 
-  const WalkResult r = runWalk(setup);
+  setup.record_scene = true;  // DIR/recording.bin.gz for `foothold view` and `render`
+  ViewerOptions viewer;
+  viewer.after_frames = o.after_frames;
+  if (!o.screenshot.empty()) viewer.screenshot = std::filesystem::path(o.screenshot);
+  const WalkResult r = o.view ? runWalkWithViewer(setup, viewer) : runWalk(setup);
   writeWalkResults(r, setup, dir);
   const std::string end =
       r.completed ? "completed" : (r.timed_out ? "timed out" : std::string(toString(r.status)));
@@ -88,7 +135,8 @@ void addWalkCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "walk",
       "Simulate the hexapod walking a path over a terrain with a foothold planner (ODE). "
-      "Writes OUT/trajectory.csv, OUT/stances.csv and OUT/summary.json. A fall is a result "
+      "Writes OUT/trajectory.csv, OUT/stances.csv, OUT/summary.json and the viewer's "
+      "OUT/recording.bin.gz. A fall is a result "
       "(exit 0); bad input exits 2, a diverging simulation 3. See docs/walk.md.");
   auto* terrain = sub->add_option("--terrain", options->terrain_file,
                                   "Terrain height map (.csv or .png with its YAML sidecar).");
@@ -120,9 +168,21 @@ void addWalkCommand(CLI::App& app) {
                   "Start pose x,y,yaw_deg [m, m, deg] (default: 0.25 m in from the low-x edge, "
                   "centred in y, facing +x).");
   sub->add_option("--out", options->out, "Output directory (created if missing).")->required();
+  sub->add_flag("--view", options->view,
+                "Show the walk live in the 3-D viewer, paced to real time while the window is "
+                "open (closing it lets the walk finish at full speed). docs/viewer.md.");
+  sub->add_option("--screenshot", options->screenshot,
+                  "With --view: save the window's image (PNG) after --after-frames frames and "
+                  "close the window.");
+  sub->add_option("--after-frames", options->after_frames,
+                  "With --screenshot: frames to draw first (default 30).")
+      ->check(CLI::PositiveNumber);
   sub->callback([options] {
     if (options->terrain_file.empty() && options->kind.empty()) {
       throw InputError("walk: give --terrain FILE or --kind KIND");
+    }
+    if (!options->screenshot.empty() && !options->view) {
+      throw InputError("walk: --screenshot needs --view");
     }
     runWalkCommand(*options);
   });

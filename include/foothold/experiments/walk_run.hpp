@@ -22,6 +22,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -31,6 +32,7 @@
 
 #include "foothold/control/gait_params.hpp"
 #include "foothold/control/walk_path.hpp"
+#include "foothold/experiments/walk_recording.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
 #include "foothold/grid/grid.hpp"
 #include "foothold/learning/decision_surface.hpp"
@@ -90,6 +92,14 @@ struct WalkSetup {
   std::optional<std::uint64_t> seed;
   double trajectory_rate = 100.0;  ///< trajectory samples per second [Hz], > 0
   bool record_trajectory = true;   ///< false: keep no trajectory (data collection)
+  /// Also collect the viewer's recording (WalkResult::recording,
+  /// docs/recording.md). Off by default: without it runWalk records nothing
+  /// for the viewer and wraps no provider.
+  bool record_scene = false;
+  double recording_rate = 50.0;  ///< record_scene: frames per second [Hz], > 0
+  /// record_scene: called on runWalk's thread after each recorded frame with
+  /// the recording so far (the live viewer copies what is new); may be empty.
+  std::function<void(const WalkRecording&)> on_recording_frame;
 };
 
 /// Default start: level, facing +x, centred in y, 0.25 m in from the low-x
@@ -167,13 +177,16 @@ struct WalkResult {
   std::string planner;                              ///< planner name
   std::vector<StanceRecord> stances;                ///< completed stances, in order of lift-off
   std::vector<TrajectorySample> trajectory;
+  /// The viewer's recording when WalkSetup::record_scene was on.
+  std::optional<WalkRecording> recording;
 };
 
 /// Runs one walk (see the header comment).
 [[nodiscard]] WalkResult runWalk(const WalkSetup& setup);
 
 /// Writes DIR/trajectory.csv, DIR/stances.csv and DIR/summary.json
-/// (docs/walk.md) atomically; `dir` must exist.
+/// (docs/walk.md), and DIR/recording.bin.gz when the result has a recording
+/// (docs/recording.md), atomically; `dir` must exist.
 void writeWalkResults(const WalkResult& result, const WalkSetup& setup,
                       const std::filesystem::path& dir);
 

@@ -76,6 +76,26 @@ struct SimulationTruth {
   std::array<Eigen::Vector3d, kLegCount> contact_force{};
 };
 
+/// Sizes of the robot's rigid bodies as the simulator builds them, for
+/// drawing them (constant for one simulation).
+struct BodyShapes {
+  Eigen::Vector3d trunk_size = Eigen::Vector3d::Zero();  ///< box edge lengths x, y, z [m]
+  double link_radius = 0.0;                              ///< radius of every leg capsule [m]
+  /// Segment length of each capsule (coxa, femur, tibia) of each leg, between
+  /// the centres of its end caps [m].
+  std::array<std::array<double, 3>, kLegCount> link_length{};
+  double foot_radius = 0.0;  ///< [m]
+};
+
+/// World poses of every rigid body: the trunk box, the three capsules of each
+/// leg (local x along the segment, centre at the segment's middle) and each
+/// foot sphere's centre.
+struct BodyPoses {
+  Eigen::Isometry3d trunk = Eigen::Isometry3d::Identity();
+  std::array<std::array<Eigen::Isometry3d, 3>, kLegCount> links{};
+  std::array<Eigen::Vector3d, kLegCount> feet{};
+};
+
 class HexapodSimulation {
  public:
   /// Builds the world: `terrain` becomes the height field (InputError if it
@@ -114,6 +134,12 @@ class HexapodSimulation {
   [[nodiscard]] const HexapodModel& model() const noexcept;
   [[nodiscard]] const SimulationParams& params() const noexcept;
   [[nodiscard]] const HeightGrid& terrain() const noexcept;
+
+  /// Sizes of the bodies (for drawing).
+  [[nodiscard]] BodyShapes bodyShapes() const noexcept;
+  /// World poses of all bodies after the last step (or place()); writes into
+  /// `out` so that recording every frame does not allocate.
+  void bodyPoses(BodyPoses& out) const noexcept;
 
   /// Height [m] where a vertical ray cast down from (x, y, from_z) hits the
   /// height field, found by ODE's own ray collider; nullopt if it misses.

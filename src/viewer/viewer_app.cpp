@@ -1,0 +1,357 @@
+#include "foothold/viewer/viewer_app.hpp"
+
+// The GL loader first: epoxy replaces the system GL header GLFW would include.
+#include <epoxy/gl.h>
+// clang-format off
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+// clang-format on
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <fmt/format.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <thread>
+
+#include "foothold/robot/leg_id.hpp"
+#include "foothold/viewer/offscreen_render.hpp"
+#include "foothold/viewer/rgb_image.hpp"
+
+namespace foothold {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr float kPanelWidth = 340.0f;  // [px]
+// The figures of summary.json the panel shows (the file has more).
+constexpr std::string_view kSummaryKeys[] = {
+    "end",        "distance_m", "heading_error_deg", "max_orientation_error_deg", "mean_slip",
+    "total_slip", "stances",    "slip_samples",      "steps_not_achievable",      "sim_time_s",
+    "seed"};
+
+// Scroll events arrive through a callback; the loop reads the sum.
+double g_scroll = 0.0;
+void onScroll(GLFWwindow*, double, double dy) {
+  g_scroll += dy;
+}
+
+// GLFW and the window, released in the right order.
+class Window {
+ public:
+  Window(int width, int height, int samples) {
+    glfwSetErrorCallback([](int, const char* message) { last_error() = message; });
+    if (!glfwInit()) {
+      throw std::runtime_error("viewer: cannot initialise GLFW (" + last_error() +
+                               "); is there a display? Run under `xvfb-run -a`, or use "
+                               "`foothold render` for images without a window");
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, samples);
+    window_ = glfwCreateWindow(width, height, "foothold view", nullptr, nullptr);
+    if (window_ == nullptr) {
+      glfwTerminate();
+      throw std::runtime_error("viewer: cannot open an OpenGL 3.3 core window (" + last_error() +
+                               ")");
+    }
+    glfwMakeContextCurrent(window_);
+  }
+  ~Window() {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+  GLFWwindow* get() const noexcept { return window_; }
+
+ private:
+  static std::string& last_error() {
+    static std::string message = "no error text";
+    return message;
+  }
+  GLFWwindow* window_ = nullptr;
+};
+
+class ImGuiSession {
+ public:
+  explicit ImGuiSession(GLFWwindow* window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+  }
+  ~ImGuiSession() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  ImGuiSession(const ImGuiSession&) = delete;
+  ImGuiSession& operator=(const ImGuiSession&) = delete;
+};
+
+struct RollPitchYawDeg {
+  double roll, pitch, yaw;
+};
+RollPitchYawDeg anglesOf(const Eigen::Matrix3d& r) {
+  return {std::atan2(r(2, 1), r(2, 2)) * kRadToDeg,
+          std::asin(std::clamp(-r(2, 0), -1.0, 1.0)) * kRadToDeg,
+          std::atan2(r(1, 0), r(0, 0)) * kRadToDeg};
+}
+
+// What the loop shows: a fixed run, or a live one that grows.
+struct Source {
+  WalkRecording recording;
+  const std::vector<std::pair<std::string, std::string>>* summary = nullptr;
+  LiveRecording* live = nullptr;
+};
+
+RgbImage readWindow(int width, int height) {
+  RgbImage image;
+  image.width = width;
+  image.height = height;
+  image.rgb.resize(static_cast<std::size_t>(width) * height * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
+  flipRows(image);
+  return image;
+}
+
+void runLoop(Source& source, const ViewerOptions& options) {
+  const bool screenshot = options.screenshot.has_value();
+  Window window(options.width, options.height, options.samples);
+  glfwSwapInterval(screenshot ? 0 : 1);
+  glfwSetScrollCallback(window.get(), onScroll);  // before ImGui, which chains it
+  ImGuiSession imgui(window.get());
+
+  // Live: wait for the walk's first frame (the terrain comes with it).
+  while (source.live != nullptr && !source.live->started() &&
+         !glfwWindowShouldClose(window.get())) {
+    if (source.live->finished()) throw std::runtime_error("viewer: " + source.live->message());
+    glfwPollEvents();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (source.live != nullptr) source.live->update(source.recording);
+  if (source.recording.frames.empty()) return;  // closed while waiting
+
+  std::unique_ptr<SceneRenderer> renderer = std::make_unique<SceneRenderer>(source.recording);
+  SceneLayers layers = options.layers;
+  OrbitCamera camera;
+  bool follow = true;
+  bool playing = true;
+  bool follow_live = source.live != nullptr;  // keep the time at the newest frame
+  double speed = options.speed;
+  double time = options.start_time.value_or(source.recording.frames.front().time);
+  int frames_drawn = 0;
+  auto last = std::chrono::steady_clock::now();
+  double last_x = 0.0, last_y = 0.0;
+  glfwGetCursorPos(window.get(), &last_x, &last_y);
+
+  while (!glfwWindowShouldClose(window.get())) {
+    glfwPollEvents();
+    if (source.live != nullptr) source.live->update(source.recording);
+    const WalkRecording& rec = source.recording;
+    const double t_begin = rec.frames.front().time, t_end = rec.frames.back().time;
+    const double frame_period = 1.0 / rec.frame_rate;
+    const auto now = std::chrono::steady_clock::now();
+    const double wall_dt = std::chrono::duration<double>(now - last).count();
+    last = now;
+
+    // Mouse: orbit (left drag), pan (right drag or shift + left), zoom (wheel).
+    ImGuiIO& io = ImGui::GetIO();
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(window.get(), &x, &y);
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(window.get(), &fb_w, &fb_h);
+    if (!io.WantCaptureMouse) {
+      const bool left = glfwGetMouseButton(window.get(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+      const bool right = glfwGetMouseButton(window.get(), GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+      const bool shift = glfwGetKey(window.get(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
+      if (right || (left && shift)) {
+        camera.pan(x - last_x, y - last_y, fb_h);
+        if (x != last_x || y != last_y) follow = false;  // a pan leaves the robot
+      } else if (left) {
+        camera.orbit(x - last_x, y - last_y);
+      }
+      if (g_scroll != 0.0) camera.zoom(g_scroll);
+    }
+    g_scroll = 0.0;
+    last_x = x;
+    last_y = y;
+    if (!io.WantCaptureKeyboard) {
+      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) playing = !playing;
+      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) {
+        playing = false;
+        follow_live = false;
+        time += frame_period;
+      }
+      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) {
+        playing = false;
+        follow_live = false;
+        time -= frame_period;
+      }
+      if (ImGui::IsKeyPressed(GLFW_KEY_F)) follow = !follow;
+    }
+
+    if (follow_live) {
+      time = t_end;
+    } else if (playing) {
+      time += wall_dt * speed;
+      if (time >= t_end && (source.live == nullptr || source.live->finished())) playing = false;
+    }
+    time = std::clamp(time, t_begin, t_end);
+    const RecordedFrame frame = interpolateFrame(rec, time);
+    if (follow) followTrunk(camera, frame);
+
+    renderer->draw(rec, time, camera, layers, fb_w, fb_h);
+
+    // The panel.
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, 0), ImGuiCond_Always);
+    ImGui::Begin("foothold", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
+    ImGui::Text("t = %.3f s of %.3f s", time, t_end);
+    if (source.live != nullptr) {
+      ImGui::TextUnformatted(source.live->finished() ? source.live->message().c_str()
+                                                     : "live: the walk is running");
+      ImGui::Checkbox("follow the simulation", &follow_live);
+    }
+    if (ImGui::Button(playing ? "pause" : "play")) {
+      playing = !playing;
+      if (playing && time >= t_end) time = t_begin;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("<")) {
+      playing = follow_live = false;
+      time = std::max(t_begin, time - frame_period);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button(">")) {
+      playing = follow_live = false;
+      time = std::min(t_end, time + frame_period);
+    }
+    ImGui::SameLine();
+    float speed_f = static_cast<float>(speed);
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::SliderFloat("speed", &speed_f, 0.05f, 8.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) {
+      speed = speed_f;
+    }
+    float time_f = static_cast<float>(time);
+    ImGui::SetNextItemWidth(kPanelWidth - 70);
+    if (ImGui::SliderFloat("time", &time_f, static_cast<float>(t_begin), static_cast<float>(t_end),
+                           "%.2f s")) {
+      time = time_f;
+      follow_live = false;
+    }
+    ImGui::Checkbox("follow the robot (F)", &follow);
+    if (ImGui::CollapsingHeader("layers", ImGuiTreeNodeFlags_DefaultOpen)) {
+      const std::string current(toString(layers.colour));
+      if (ImGui::BeginCombo("colour", current.c_str())) {
+        for (ColourLayer layer : kColourLayers) {
+          if (!renderer->hasLayer(layer)) continue;
+          const std::string name(toString(layer));
+          if (ImGui::Selectable(name.c_str(), layer == layers.colour)) layers.colour = layer;
+        }
+        ImGui::EndCombo();
+      }
+      ImGui::Checkbox("robot", &layers.robot);
+      ImGui::SameLine();
+      ImGui::Checkbox("Q windows", &layers.q_windows);
+      ImGui::Checkbox("contacts", &layers.contacts);
+      ImGui::SameLine();
+      ImGui::Checkbox("slip arrows", &layers.slip_arrows);
+      ImGui::SameLine();
+      ImGui::Checkbox("path", &layers.trunk_path);
+      float scale = static_cast<float>(layers.slip_arrow_scale);
+      if (ImGui::SliderFloat("arrow scale", &scale, 1.0f, 20.0f, "%.0fx"))
+        layers.slip_arrow_scale = scale;
+    }
+    if (ImGui::CollapsingHeader("trunk and legs", ImGuiTreeNodeFlags_DefaultOpen)) {
+      const Eigen::Vector3d p = frame.bodies.trunk.translation();
+      const RollPitchYawDeg a = anglesOf(frame.bodies.trunk.linear());
+      ImGui::Text("x %.3f  y %.3f  z %.3f m", p.x(), p.y(), p.z());
+      ImGui::Text("roll %.1f  pitch %.1f  yaw %.1f deg", a.roll, a.pitch, a.yaw);
+      for (int l = 0; l < kLegCount; ++l) {
+        const std::string name(legName(l));
+        ImGui::Text("%s %s", name.c_str(),
+                    frame.contact[static_cast<std::size_t>(l)] ? "stance" : "swing ");
+        if (l % 3 != 2) ImGui::SameLine();
+      }
+      ImGui::Text("planner %s, map %s", rec.planner.c_str(), rec.map_source.c_str());
+    }
+    if (ImGui::CollapsingHeader("summary", ImGuiTreeNodeFlags_DefaultOpen)) {
+      // Up to now, from the recording: the figures a live run has too.
+      int stances = 0, slips = 0;
+      double slip_sum = 0.0;
+      for (const RecordedStance& s : rec.stances) {
+        if (s.end_time > time) continue;
+        ++stances;
+        if (std::isfinite(s.slip)) {
+          slip_sum += s.slip;
+          ++slips;
+        }
+      }
+      ImGui::Text("until now: %d stances, mean slip %.4f", stances,
+                  slips > 0 ? slip_sum / slips : 0.0);
+      if (source.summary != nullptr) {
+        for (const auto& [key, value] : *source.summary) {
+          if (std::find(std::begin(kSummaryKeys), std::end(kSummaryKeys), key) !=
+              std::end(kSummaryKeys)) {
+            ImGui::Text("%s: %s", key.c_str(), value.c_str());
+          }
+        }
+      }
+    }
+    ImGui::TextDisabled(
+        "drag: orbit, right/shift-drag: pan, wheel: zoom\nspace: play, arrows: step");
+    ImGui::End();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    ++frames_drawn;
+    if (screenshot && frames_drawn >= options.after_frames) {
+      savePng(readWindow(fb_w, fb_h), *options.screenshot);
+      break;
+    }
+    glfwSwapBuffers(window.get());
+  }
+  // Release GL objects while the context is still current.
+  renderer.reset();
+}
+
+}  // namespace
+
+void runViewer(const RunDirectory& run, const ViewerOptions& options) {
+  Source source;
+  source.recording = run.recording;
+  source.summary = &run.summary;
+  runLoop(source, options);
+}
+
+void runLiveViewer(LiveRecording& live, const ViewerOptions& options) {
+  Source source;
+  source.live = &live;
+  try {
+    runLoop(source, options);
+  } catch (...) {
+    live.viewer_closed = true;
+    throw;
+  }
+  live.viewer_closed = true;
+}
+
+}  // namespace foothold
