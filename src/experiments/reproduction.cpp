@@ -374,7 +374,9 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
                                  best->variant.name));
     t = Clock::now();
     try {
-      rocky = runRockyScenario(plan.rocky, best->surface, best->variant.name, options.jobs);
+      RockyScenarioParams rocky_params = plan.rocky;
+      rocky_params.record_scene = rocky_params.record_scene || bool(options.render_walk);
+      rocky = runRockyScenario(rocky_params, best->surface, best->variant.name, options.jobs);
     } catch (const SimulationError& e) {
       rocky_error = e.what();
       result.problems.push_back(
@@ -386,6 +388,18 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
       t = Clock::now();
       for (std::string& p : plotRockyScenario(*plots.tool, out / "rocky", out)) {
         result.problems.push_back(std::move(p));
+      }
+      stages.figures += secondsSince(t);
+    }
+    if (rocky && options.render_walk) {
+      t = Clock::now();
+      for (const char* run : {"nominal", "learned"}) {
+        try {
+          options.render_walk(out / "rocky" / run, out / fmt::format("rocky-{}-3d.png", run));
+        } catch (const std::exception& e) {
+          result.problems.push_back(
+              fmt::format("3-D image of the rocky {} run: {}", run, e.what()));
+        }
       }
       stages.figures += secondsSince(t);
     }
@@ -755,6 +769,13 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
        << image(out, "fig8.png", "Fig. 8") << "\n"
        << image(out, "fig9.png", "Fig. 9") << "\n"
        << image(out, "fig10.png", "Fig. 10") << "\n";
+    if (options.render_walk) {
+      md << "The end of both walks in 3-D (`foothold render`; orange trunk, blue legs, magenta "
+            "trunk path, yellow slip arrows, the last foothold-search windows coloured by Q "
+            "with the chosen cell in white):\n\n"
+         << image(out, "rocky-nominal-3d.png", "rocky scene, without selection, 3-D") << "\n"
+         << image(out, "rocky-learned-3d.png", "rocky scene, with selection, 3-D") << "\n";
+    }
   } else {
     md << (rocky_error.empty() ? std::string("Not run (no learned surface).\n\n")
                                : fmt::format("No result: the simulation diverged ({}).\n\n",

@@ -72,6 +72,7 @@ RockyScenarioResult runRockyScenario(const RockyScenarioParams& params,
   base.start = Eigen::Vector3d(result.terrain.start.x(), result.terrain.start.y(),
                                result.terrain.start_heading);
   base.seed = deriveSeed(params.seed, SeedStream::kScenarioRun, 0);
+  base.record_scene = params.record_scene;
   result.nominal.setup = base;
   result.nominal.setup.planner.kind = PlannerSpec::Kind::kNominal;
   result.learned.setup = std::move(base);

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "foothold/core/error.hpp"
 #include "foothold/viewer/offscreen_context.hpp"
@@ -54,6 +56,45 @@ std::vector<std::filesystem::path> renderRun(const WalkRecording& recording,
     files.push_back(file);
   }
   return files;
+}
+
+void renderOverview(const WalkRecording& recording, const std::filesystem::path& png, int width,
+                    int height) {
+  if (recording.frames.empty()) throw InputError("recording: no frames");
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (const RecordedFrame& f : recording.frames) {
+    lo = lo.cwiseMin(f.bodies.trunk.translation());
+    hi = hi.cwiseMax(f.bodies.trunk.translation());
+  }
+  RenderRequest request;
+  request.times = {recording.frames.back().time};
+  request.width = width;
+  request.height = height;
+  request.follow = false;
+  request.camera.target = 0.5 * (lo + hi);
+  request.camera.target.z() = lo.z();
+  // The path's horizontal extent plus the robot's, seen under the vertical
+  // field of view with room to spare.
+  const double extent = (hi - lo).head<2>().norm() + 0.35;
+  request.camera.distance = std::max(0.6, 0.5 * extent / std::tan(0.5 * request.camera.fov_y));
+  request.camera.pitch = 0.9;  // about 52 degrees above the horizon
+  request.camera.yaw = -2.2;   // behind and to the right of +x
+  // Render into a scratch directory beside the target, then move the image.
+  const std::filesystem::path scratch =
+      png.parent_path() / (".render-" + png.filename().string() + ".tmp");
+  std::error_code ec;
+  std::filesystem::remove_all(scratch, ec);
+  std::filesystem::create_directories(scratch, ec);
+  if (ec) throw InputError("cannot create directory '" + scratch.string() + "'");
+  try {
+    const auto files = renderRun(recording, request, scratch);
+    std::filesystem::rename(files.front(), png);
+  } catch (...) {
+    std::filesystem::remove_all(scratch, ec);
+    throw;
+  }
+  std::filesystem::remove_all(scratch, ec);
 }
 
 }  // namespace foothold

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -15,6 +16,8 @@
 #include "commands.hpp"
 #include "foothold/experiments/progress_line.hpp"
 #include "foothold/experiments/reproduction.hpp"
+#include "foothold/viewer/offscreen_render.hpp"
+#include "foothold/viewer/run_directory.hpp"
 
 namespace foothold::cli {
 namespace {
@@ -44,6 +47,9 @@ void runReproduce(const ReproduceCommandOptions& o) {
   options.log = &std::cout;
   if (::isatty(::fileno(stderr)) != 0) options.progress = &std::cerr;
   options.stop = &g_reproduce_interrupted;
+  options.render_walk = [](const std::filesystem::path& run_dir, const std::filesystem::path& png) {
+    renderOverview(loadRunDirectory(run_dir).recording, png);
+  };
   auto previous = std::signal(SIGINT, onReproduceInterrupt);
   ReproduceResult r;
   try {

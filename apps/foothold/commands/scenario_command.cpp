@@ -14,6 +14,8 @@
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/experiments/rocky_scenario.hpp"
+#include "foothold/viewer/offscreen_render.hpp"
+#include "foothold/viewer/run_directory.hpp"
 
 namespace foothold::cli {
 namespace {
@@ -67,6 +69,7 @@ void runScenario(const ScenarioOptions& o) {
     surface_name = variant.name;
   }
 
+  params.record_scene = true;  // for the 3-D pictures below
   const RockyScenarioResult r = runRockyScenario(params, surface, surface_name, o.jobs);
   writeRockyScenario(r, dir);
   const PlotToolStatus plots =
@@ -76,6 +79,14 @@ void runScenario(const ScenarioOptions& o) {
     problems = plotRockyScenario(*plots.tool, dir, dir);
   } else {
     problems.push_back(plots.problem);
+  }
+  for (const char* run : {"nominal", "learned"}) {
+    try {
+      renderOverview(loadRunDirectory(dir / run).recording,
+                     dir / fmt::format("rocky-{}-3d.png", run));
+    } catch (const std::exception& e) {
+      problems.push_back(fmt::format("3-D image of the {} run: {}", run, e.what()));
+    }
   }
 
   constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -93,9 +104,9 @@ void runScenario(const ScenarioOptions& o) {
   }
   for (const std::string& p : problems)
     std::cout << "figure problem: " << p << '\n';
-  std::cout << fmt::format("scenario rocky ({}) -> {}/rocky.json, nominal/, learned/{}\n",
-                           surface_name, o.out,
-                           problems.empty() ? ", fig8.png, fig9.png, fig10.png" : "");
+  std::cout << fmt::format(
+      "scenario rocky ({}) -> {}/rocky.json, nominal/, learned/{}\n", surface_name, o.out,
+      problems.empty() ? ", fig8.png, fig9.png, fig10.png, rocky-*-3d.png" : "");
 }
 
 }  // namespace

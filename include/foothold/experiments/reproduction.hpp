@@ -18,6 +18,7 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -58,6 +59,13 @@ struct ReproduceOptions {
   std::ostream* log = nullptr;              ///< one line per stage (stdout), or nullptr
   std::ostream* progress = nullptr;         ///< progress lines (a terminal), or nullptr
   const std::atomic<bool>* stop = nullptr;  ///< interrupts a collection (resumable)
+  /// Draws a recorded walk directory into a PNG (the viewer's off-screen
+  /// renderer, which lives above this module and is passed in by the CLI).
+  /// When set, the rocky walks are recorded and each is rendered into
+  /// DIR/rocky-<run>-3d.png for the report (Fig. 9 as a 3-D picture); an
+  /// exception becomes a problem of the report.
+  std::function<void(const std::filesystem::path& run_dir, const std::filesystem::path& png)>
+      render_walk;
 };
 
 /// What it found.

@@ -33,6 +33,8 @@ struct RockyScenarioParams {
   std::string path = "forward 0.5; left 0.06; turn 45; forward 0.1";
   MapSource map_source = MapSource::kTruth;  ///< what both planners read
   SelectorParams selector;                   ///< the learned run's selector
+  /// Record both walks for the viewer (recording.bin.gz beside their CSVs).
+  bool record_scene = false;
 };
 
 /// One of the two runs.

@@ -38,4 +38,11 @@ std::vector<std::filesystem::path> renderRun(const WalkRecording& recording,
                                              const RenderRequest& request,
                                              const std::filesystem::path& out_dir);
 
+/// One picture of a whole walk, for reports: the scene at the last frame
+/// seen from above and behind, the camera aimed at the middle of the trunk's
+/// path and far enough back to hold all of it (the paper's Fig. 9 in 3-D).
+/// Written atomically to `png`; errors as renderRun.
+void renderOverview(const WalkRecording& recording, const std::filesystem::path& png,
+                    int width = 1280, int height = 720);
+
 }  // namespace foothold
