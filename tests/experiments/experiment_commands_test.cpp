@@ -125,8 +125,10 @@ TEST_F(ExperimentCommands, RockyScenarioWritesBothWalksAndItsNumbers) {
                             " --inputs K1,K2 --degree 1 --out " + (dir_ / "s.json").string());
   ASSERT_EQ(learn.exit_code, 0) << learn.output;
   const fs::path out = dir_ / "rocky";
+  // The scenario also draws its walks in 3-D (OpenGL): the render environment.
   const auto r = runCli("scenario rocky --seed 2 --path \"forward 0.08; turn 10\" --surface " +
-                        (dir_ / "s.json").string() + " --out " + out.string());
+                            (dir_ / "s.json").string() + " --out " + out.string(),
+                        test_support::renderEnvironment());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* run : {"nominal", "learned"}) {
     for (const char* file : {"trajectory.csv", "stances.csv", "summary.json"}) {

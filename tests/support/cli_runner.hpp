@@ -17,6 +17,18 @@ struct CliResult {
   std::string output;  ///< stdout and stderr, interleaved
 };
 
+/// Environment prefix for commands that draw with OpenGL (view, render, and
+/// scenario/reproduce, which add 3-D pictures): Mesa's software renderer, no
+/// GPU. In the ASan build LeakSanitizer reports a few hundred bytes that
+/// Mesa's driver keeps until exit, from code that is unloaded by then (no
+/// stack to suppress by library): leak detection is off for these child
+/// processes only; the test programs themselves, and every other command,
+/// keep it.
+inline std::string renderEnvironment() {
+  return "LIBGL_ALWAYS_SOFTWARE=1 EGL_PLATFORM=surfaceless "
+         "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
+}
+
 /// Runs `<prefix> foothold <arguments>` through the shell (both as written;
 /// the prefix may set environment variables or name a wrapper such as
 /// xvfb-run).

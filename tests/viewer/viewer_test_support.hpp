@@ -24,15 +24,7 @@ namespace fs = std::filesystem;
 
 using foothold::test_support::CliResult;
 
-/// The environment every command runs in: Mesa's software renderer, no GPU.
-/// In the ASan build, LeakSanitizer reports a few hundred bytes that Mesa's
-/// driver keeps until exit, from code that is unloaded by then (no stack to
-/// suppress by library): leak detection is off for these child processes
-/// only; the test programs themselves, and every other test, keep it.
-inline std::string renderEnvironment() {
-  return "LIBGL_ALWAYS_SOFTWARE=1 EGL_PLATFORM=surfaceless "
-         "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
-}
+using foothold::test_support::renderEnvironment;
 
 /// Runs `prefix foothold arguments` (shell syntax) in the render environment.
 inline CliResult runCli(const std::string& arguments, const std::string& prefix = "") {
