@@ -559,6 +559,11 @@ void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
   j["select_at"] = std::string(toString(setup.gait.select_at));
   j["robot"] = setup.model.name();
   j["start"] = {{"x", r.start.x()}, {"y", r.start.y()}, {"yaw_deg", r.start.z() * kRadToDeg}};
+  // The engine settings change the slip a run measures: a result names them.
+  j["simulation"] = {{"time_step_s", setup.sim.time_step},
+                     {"solver", setup.sim.direct_solver ? "direct" : "quickstep"},
+                     {"solver_iterations", setup.sim.solver_iterations},
+                     {"solver_relaxation", setup.sim.solver_relaxation}};
   writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
   if (r.recording) saveWalkRecording(*r.recording, dir / kWalkRecordingFileName);
 }

@@ -50,6 +50,29 @@ TEST_F(WalkCommand, WalksAGeneratedTerrainAndWritesItsResults) {
   EXPECT_EQ(j["fell"], false);
   EXPECT_EQ(j["end"], "completed");
   EXPECT_NEAR(j["commanded_heading_deg"].get<double>(), 10.0, 1e-9);
+  EXPECT_EQ(j["simulation"]["solver"], "quickstep");  // the defaults of configs/simulation.yaml
+  EXPECT_EQ(j["simulation"]["solver_iterations"], 20);
+}
+
+TEST_F(WalkCommand, TakesTheEngineSettingsFromASimulationFile) {
+  const fs::path sim = dir_ / "sim.yaml";
+  std::ofstream(sim) << "solver_iterations: 7\ntime_step: 0.002\n";
+  const fs::path out = dir_ / "run";
+  const RunResult run = runCli("walk --kind flat --seed 2 --path \"forward 0.04\" --sim " +
+                               sim.string() + " --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["simulation"]["solver_iterations"], 7);
+  EXPECT_DOUBLE_EQ(j["simulation"]["time_step_s"].get<double>(), 0.002);
+
+  std::ofstream(sim) << "solver_iterations: 7\nsubsteps: 4\n";
+  const fs::path bad_out = dir_ / "bad";
+  const RunResult bad = runCli("walk --kind flat --seed 2 --path \"forward 0.04\" --sim " +
+                               sim.string() + " --out " + bad_out.string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("substeps: unknown key"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(bad_out / "summary.json"));
 }
 
 TEST_F(WalkCommand, WalksATerrainFileFromAGivenStart) {
@@ -80,7 +103,8 @@ TEST_F(WalkCommand, BadArgumentsAreErrorsWithoutResults) {
         std::string("walk --kind flat --planner clever --out "),
         std::string("walk --kind flat --map-source lidar --out "),
         std::string("walk --kind flat --start 0.1,0.1 --out "),
-        std::string("walk --kind flat --robot /nonexistent.yaml --out ")}) {
+        std::string("walk --kind flat --robot /nonexistent.yaml --out "),
+        std::string("walk --kind flat --sim /nonexistent.yaml --out ")}) {
     const RunResult run = runCli(args + out.string());
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.output;
     EXPECT_NE(run.output.find("error"), std::string::npos) << run.output;

@@ -21,6 +21,7 @@
 #include "foothold/experiments/walk_run.hpp"
 #include "foothold/grid/map_io.hpp"
 #include "foothold/robot/hexapod_yaml.hpp"
+#include "foothold/sim/simulation_yaml.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 #include "foothold/terrain/terrain_kind.hpp"
 #include "foothold/viewer/live_recording.hpp"
@@ -40,6 +41,7 @@ struct WalkOptions {
   std::string select_at;
   std::string robot;
   std::string gait;
+  std::string sim;
   std::string start;
   std::string out;
   bool view = false;
@@ -87,6 +89,7 @@ void runWalkCommand(const WalkOptions& o) {
   WalkSetup setup;
   if (!o.robot.empty()) setup.model = loadHexapodModel(o.robot);
   if (!o.gait.empty()) setup.gait = loadGaitParams(o.gait);
+  if (!o.sim.empty()) setup.sim = loadSimulationParams(o.sim);
   if (!o.select_at.empty()) setup.gait.select_at = parseFootholdTiming(o.select_at);
   setup.path = parseWalkPath(o.path);
   setup.planner = parsePlannerSpec(o.planner);
@@ -164,6 +167,9 @@ void addWalkCommand(CLI::App& app) {
   sub->add_option("--robot", options->robot,
                   "Robot YAML file (default: the built-in Ragno, = configs/ragno.yaml).");
   sub->add_option("--gait", options->gait, "Gait YAML file (default: configs/gait.yaml values).");
+  sub->add_option("--sim", options->sim,
+                  "Physics engine YAML file: time step, solver, contacts, fall rules (default: "
+                  "configs/simulation.yaml values). docs/simulator.md.");
   sub->add_option("--start", options->start,
                   "Start pose x,y,yaw_deg [m, m, deg] (default: 0.25 m in from the low-x edge, "
                   "centred in y, facing +x).");
