@@ -23,10 +23,12 @@ foothold::HeightGrid terrain(foothold::TerrainKind kind) {
 
 void walk(benchmark::State& state, foothold::TerrainKind kind, int iterations,
           foothold::MapSource source,
-          double relaxation = foothold::SimulationParams{}.solver_relaxation) {
+          double relaxation = foothold::SimulationParams{}.solver_relaxation,
+          const foothold::SimulationParams& engine = foothold::SimulationParams{}) {
   foothold::WalkSetup setup;
   setup.terrain = terrain(kind);
   setup.path = foothold::parseWalkPath("forward 0.5");
+  setup.sim = engine;
   setup.sim.solver_iterations = iterations;
   setup.sim.solver_relaxation = relaxation;
   setup.map_source = source;
@@ -55,6 +57,29 @@ void BM_WalkRoughRelaxed(benchmark::State& state) {
   walk(state, foothold::TerrainKind::kRough, 10, foothold::MapSource::kTruth, 1.7);
 }
 BENCHMARK(BM_WalkRoughRelaxed)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// configs/simulation-fast.yaml: the direct solver at 1/150 s steps
+// (docs/simulator.md "A faster profile").
+foothold::SimulationParams fastProfile() {
+  foothold::SimulationParams p;
+  p.direct_solver = true;
+  p.time_step = 1.0 / 150.0;
+  return p;
+}
+
+void BM_WalkRoughFastProfile(benchmark::State& state) {
+  walk(state, foothold::TerrainKind::kRough, 20, foothold::MapSource::kTruth,
+       foothold::SimulationParams{}.solver_relaxation, fastProfile());
+}
+BENCHMARK(BM_WalkRoughFastProfile)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_WalkRoughDirect(benchmark::State& state) {
+  foothold::SimulationParams p;
+  p.direct_solver = true;
+  walk(state, foothold::TerrainKind::kRough, 20, foothold::MapSource::kTruth,
+       foothold::SimulationParams{}.solver_relaxation, p);
+}
+BENCHMARK(BM_WalkRoughDirect)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_WalkFlat(benchmark::State& state) {
   walk(state, foothold::TerrainKind::kFlat, 20, foothold::MapSource::kTruth);

@@ -16,6 +16,7 @@
 
 #include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/sim/simulation_yaml.hpp"
 
 namespace foothold {
 namespace {
@@ -131,6 +132,34 @@ TEST(WalkRunTest, WritesTheResultFiles) {
   EXPECT_EQ(columns(trajectory[0]), 7 + 4 * kLegCount);
   EXPECT_EQ(columns(trajectory[1]), 7 + 4 * kLegCount);
   EXPECT_EQ(columns(stances[0]), columns(stances[1]));
+}
+
+// The opt-in fast engine profile (configs/simulation-fast.yaml: the direct
+// solver at 1/150 s steps) must walk the same walk as well, and repeatably.
+TEST(WalkRunTest, TheFastEngineProfileWalksStraightWithoutSlippingAndRepeats) {
+  WalkSetup setup = setupFor(plane(1.2), "forward 0.5", 3);
+  setup.sim =
+      loadSimulationParams(std::string(FOOTHOLD_SOURCE_DIR) + "/configs/simulation-fast.yaml");
+  ASSERT_TRUE(setup.sim.direct_solver);
+  ASSERT_NEAR(setup.sim.time_step, 1.0 / 150.0, 1e-15);
+  const WalkResult r = runWalk(setup);
+  EXPECT_TRUE(r.completed);
+  EXPECT_FALSE(r.fell);
+  EXPECT_GT(r.displacement, 0.45);
+  EXPECT_LT(r.displacement, 0.55);
+  EXPECT_LT(std::abs(r.heading_error), 3.0 * kDeg);
+  EXPECT_LT(r.max_orientation_error, 3.0 * kDeg);
+  EXPECT_GE(r.slip_samples, 36);
+  ASSERT_TRUE(std::isfinite(r.mean_slip));
+  EXPECT_LT(r.mean_slip, 0.1);
+  for (const StanceRecord& s : r.stances) {
+    if (!std::isfinite(s.slip)) continue;
+    EXPECT_LT(s.slip, 0.3) << legName(s.leg) << " at " << s.start_time;
+  }
+  const WalkResult again = runWalk(setup);
+  ASSERT_EQ(again.stances.size(), r.stances.size());
+  EXPECT_EQ(again.mean_slip, r.mean_slip);
+  EXPECT_EQ(again.sim_time, r.sim_time);
 }
 
 TEST(WalkRunTest, SeededWalksAreBitIdentical) {

@@ -37,6 +37,15 @@ TEST(SimulationYaml, ShippedFileHoldsTheDefaults) {
   expectSameParams(p, SimulationParams{});
 }
 
+TEST(SimulationYaml, ShippedFastProfileIsTheDirectSolverAt150Hz) {
+  const SimulationParams p =
+      loadSimulationParams(std::string(FOOTHOLD_SOURCE_DIR) + "/configs/simulation-fast.yaml");
+  EXPECT_TRUE(p.direct_solver);
+  EXPECT_NEAR(p.time_step, 1.0 / 150.0, 1e-15);
+  // Three steps per servo frame, so that the reference noise keeps its rate.
+  EXPECT_NEAR(p.servo_frame_period / p.time_step, 3.0, 1e-9);
+}
+
 TEST(SimulationYaml, EmptyDocumentKeepsDefaults) {
   expectSameParams(parseSimulationParams(""), SimulationParams{});
 }
