@@ -2,8 +2,8 @@
 // second, on one core) of the hexapod walking with its controller on a rough
 // height field of 400 × 400 cells of 5 mm. Issue target: at least 50×.
 // Reported as the counter "rtf" (simulated seconds per second of wall
-// time); the variants show where the time goes (solver iterations, terrain,
-// the sensor map).
+// time); the variants show where the time goes (the engine profile, solver
+// iterations, terrain, the sensor map).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -21,16 +21,13 @@ foothold::HeightGrid terrain(foothold::TerrainKind kind) {
   return foothold::generateTerrain(request);
 }
 
-void walk(benchmark::State& state, foothold::TerrainKind kind, int iterations,
-          foothold::MapSource source,
-          double relaxation = foothold::SimulationParams{}.solver_relaxation,
-          const foothold::SimulationParams& engine = foothold::SimulationParams{}) {
+void walk(benchmark::State& state, foothold::TerrainKind kind,
+          const foothold::SimulationParams& engine,
+          foothold::MapSource source = foothold::MapSource::kTruth) {
   foothold::WalkSetup setup;
   setup.terrain = terrain(kind);
   setup.path = foothold::parseWalkPath("forward 0.5");
   setup.sim = engine;
-  setup.sim.solver_iterations = iterations;
-  setup.sim.solver_relaxation = relaxation;
   setup.map_source = source;
   setup.record_trajectory = false;
   setup.seed = 1;
@@ -44,52 +41,51 @@ void walk(benchmark::State& state, foothold::TerrainKind kind, int iterations,
   state.counters["sim_s"] = simulated / static_cast<double>(state.iterations());
 }
 
-void BM_WalkRough(benchmark::State& state) {
-  walk(state, foothold::TerrainKind::kRough, static_cast<int>(state.range(0)),
-       foothold::MapSource::kTruth);
-}
-BENCHMARK(BM_WalkRough)->Arg(20)->Arg(10)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
-
-// 10 iterations with SOR 1.7: walking slip within the default's spread of
-// the direct solver's, but it fails the friction tests (docs/simulator.md
-// "Speed"); kept to show what a cheaper solver setting buys.
-void BM_WalkRoughRelaxed(benchmark::State& state) {
-  walk(state, foothold::TerrainKind::kRough, 10, foothold::MapSource::kTruth, 1.7);
-}
-BENCHMARK(BM_WalkRoughRelaxed)->Unit(benchmark::kMillisecond)->Iterations(3);
-
-// configs/simulation-fast.yaml: the direct solver at 1/150 s steps
-// (docs/simulator.md "A faster profile").
-foothold::SimulationParams fastProfile() {
+// configs/simulation-quickstep.yaml with `iterations` and `relaxation`.
+foothold::SimulationParams quickStep(int iterations, double relaxation = 1.3) {
   foothold::SimulationParams p;
-  p.direct_solver = true;
-  p.time_step = 1.0 / 150.0;
+  p.direct_solver = false;
+  p.time_step = 0.001;
+  p.solver_iterations = iterations;
+  p.solver_relaxation = relaxation;
   return p;
 }
 
-void BM_WalkRoughFastProfile(benchmark::State& state) {
-  walk(state, foothold::TerrainKind::kRough, 20, foothold::MapSource::kTruth,
-       foothold::SimulationParams{}.solver_relaxation, fastProfile());
+// The default engine (configs/simulation.yaml): the direct solver at 1/150 s.
+void BM_WalkRough(benchmark::State& state) {
+  walk(state, foothold::TerrainKind::kRough, foothold::SimulationParams{});
 }
-BENCHMARK(BM_WalkRoughFastProfile)->Unit(benchmark::kMillisecond)->Iterations(3);
-
-void BM_WalkRoughDirect(benchmark::State& state) {
-  foothold::SimulationParams p;
-  p.direct_solver = true;
-  walk(state, foothold::TerrainKind::kRough, 20, foothold::MapSource::kTruth,
-       foothold::SimulationParams{}.solver_relaxation, p);
-}
-BENCHMARK(BM_WalkRoughDirect)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_WalkRough)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_WalkFlat(benchmark::State& state) {
-  walk(state, foothold::TerrainKind::kFlat, 20, foothold::MapSource::kTruth);
+  walk(state, foothold::TerrainKind::kFlat, foothold::SimulationParams{});
 }
 BENCHMARK(BM_WalkFlat)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_WalkRoughSensorMap(benchmark::State& state) {
-  walk(state, foothold::TerrainKind::kRough, 20, foothold::MapSource::kSensor);
+  walk(state, foothold::TerrainKind::kRough, foothold::SimulationParams{},
+       foothold::MapSource::kSensor);
 }
 BENCHMARK(BM_WalkRoughSensorMap)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The direct solver at 1 ms: the accuracy reference, and what the step length buys.
+void BM_WalkRoughDirect1ms(benchmark::State& state) {
+  foothold::SimulationParams p;
+  p.time_step = 0.001;
+  walk(state, foothold::TerrainKind::kRough, p);
+}
+BENCHMARK(BM_WalkRoughDirect1ms)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// QuickStep at 1 ms with 20 (the engine before session 3), 10 and 40 iterations.
+void BM_WalkRoughQuickStep(benchmark::State& state) {
+  walk(state, foothold::TerrainKind::kRough, quickStep(static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_WalkRoughQuickStep)
+    ->Arg(20)
+    ->Arg(10)
+    ->Arg(40)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 

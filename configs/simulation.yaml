@@ -6,10 +6,10 @@
 # ending in _deg. docs/simulator.md explains each setting and measures what
 # the solver settings cost in speed and in slip ("Speed").
 
-time_step: 0.001               # fixed physics step [s], (0, 0.01]
-solver_iterations: 20          # QuickStep iterations per step, 1..1000 (fewer: faster, less exact friction)
-solver_relaxation: 1.3         # QuickStep successive over-relaxation factor, (0, 2)
-direct_solver: false           # true: ODE's exact LCP solver (dWorldStep), ~3x slower, the accuracy reference
+time_step: 0.0066666666666666671  # fixed physics step [s], (0, 0.01]; 1/150 s = 3 steps per servo frame
+direct_solver: true            # ODE's direct solver (dWorldStep, exact LCP); false: QuickStep (configs/simulation-quickstep.yaml)
+solver_iterations: 20          # QuickStep only: iterations per step, 1..1000
+solver_relaxation: 1.3         # QuickStep only: successive over-relaxation factor, (0, 2)
 erp: 0.2                       # global error reduction of the joints [-], (0, 1]
 cfm: 1.0e-5                    # global constraint force mixing (joint softness), >= 0
 contact_erp: 0.2               # error reduction of the foot contacts [-], (0, 1]

@@ -185,6 +185,7 @@ void HexapodSimulation::World::build() {
   surface.mu = model.leg().foot.friction;
   surface.soft_erp = params.contact_erp;
   surface.soft_cfm = params.contact_cfm;
+  surface.time_step = params.time_step;
   surface.max_contacts = params.max_contacts_per_foot;
 
   // Trunk: a box at the origin, level.

@@ -16,6 +16,12 @@
 namespace foothold {
 namespace {
 
+// The box starts 10 µm into the surface, so that its contacts act from the
+// first step: started above it, the box falls freely for one step, and with
+// a long step (the default 1/150 s) that first step alone moves it
+// 0.1–0.2 mm before friction can act — a start-up artefact, not friction.
+constexpr double kStartOverlap = 1e-5;  // [m]
+
 Eigen::Vector3d toEigen(const dReal* v) {
   return {v[0], v[1], v[2]};
 }
@@ -25,10 +31,10 @@ struct Rig {
   dWorldID world = dWorldCreate();
   std::optional<sim_detail::WorldThreading> threading{std::in_place, world};
   dJointGroupID group = dJointGroupCreate(0);
-  dGeomID box = nullptr;
+  dGeomID geom = nullptr;
   ~Rig() {
     threading.reset();  // detach before the world goes
-    if (box != nullptr) dGeomDestroy(box);
+    if (geom != nullptr) dGeomDestroy(geom);
     dJointGroupDestroy(group);
     dWorldDestroy(world);
   }
@@ -42,6 +48,9 @@ struct Rig {
 SlidingBlockResult simulateSlidingBlock(const HeightGrid& terrain, const SlidingBlockSetup& s) {
   if (!(s.size.allFinite() && s.size.minCoeff() > 0.0)) {
     throw InputError("sliding block: size must be positive");
+  }
+  if (!(std::isfinite(s.foot_radius) && s.foot_radius > 0.0)) {
+    throw InputError("sliding block: foot_radius must be > 0");
   }
   if (!(std::isfinite(s.mass) && s.mass > 0.0)) throw InputError("sliding block: mass must be > 0");
   if (!(std::isfinite(s.friction) && s.friction > 0.0)) {
@@ -82,8 +91,10 @@ SlidingBlockResult simulateSlidingBlock(const HeightGrid& terrain, const Sliding
   frame.col(0) = x;
   frame.col(1) = normal.cross(x);
   frame.col(2) = normal;
+  const bool foot = s.body == SlidingBody::kFoot;
+  const double half_height = foot ? s.foot_radius : 0.5 * s.size.z();
   const Eigen::Vector3d centre =
-      Eigen::Vector3d(p.x(), p.y(), z0) + normal * (0.5 * s.size.z() + 1e-5);
+      Eigen::Vector3d(p.x(), p.y(), z0) + normal * (half_height - kStartOverlap);
 
   Rig rig;
   dWorldSetGravity(rig.world, 0.0, 0.0, -9.81);
@@ -95,7 +106,16 @@ SlidingBlockResult simulateSlidingBlock(const HeightGrid& terrain, const Sliding
   dWorldSetContactSurfaceLayer(rig.world, 0.0);
   dBodyID body = dBodyCreate(rig.world);
   dMass mass;
-  dMassSetBoxTotal(&mass, s.mass, s.size.x(), s.size.y(), s.size.z());
+  if (foot) {
+    // A foot at the end of a rigid leg slides; it does not roll: an inertia
+    // 10⁶ times a sphere's keeps it from turning (clamping its angular speed
+    // after each step would not: the step's solution would still roll it).
+    dMassSetSphereTotal(&mass, s.mass, s.foot_radius);
+    for (int k : {0, 5, 10})
+      mass.I[k] *= 1e6;
+  } else {
+    dMassSetBoxTotal(&mass, s.mass, s.size.x(), s.size.y(), s.size.z());
+  }
   dBodySetMass(body, &mass);
   dBodySetPosition(body, centre.x(), centre.y(), centre.z());
   dMatrix3 r;
@@ -104,13 +124,18 @@ SlidingBlockResult simulateSlidingBlock(const HeightGrid& terrain, const Sliding
       r[i * 4 + j] = j < 3 ? frame(i, j) : 0.0;
   }
   dBodySetRotation(body, r);
-  rig.box = dCreateBox(nullptr, s.size.x(), s.size.y(), s.size.z());
-  dGeomSetBody(rig.box, body);
+  if (foot) {
+    rig.geom = dCreateSphere(nullptr, s.foot_radius);
+  } else {
+    rig.geom = dCreateBox(nullptr, s.size.x(), s.size.y(), s.size.z());
+  }
+  dGeomSetBody(rig.geom, body);
 
   sim_detail::ContactSurface surface;
   surface.mu = s.friction;
   surface.soft_erp = s.engine.contact_erp;
   surface.soft_cfm = s.engine.contact_cfm;
+  surface.time_step = s.engine.time_step;
   surface.max_contacts = s.max_contacts;
   sim_detail::BodyContacts contacts;
   std::uint32_t random_state = 1;
@@ -118,11 +143,16 @@ SlidingBlockResult simulateSlidingBlock(const HeightGrid& terrain, const Sliding
   const long steps = std::lround(s.duration / s.engine.time_step);
   for (long k = 0; k < steps; ++k) {
     dBodyAddForce(body, s.push.x(), s.push.y(), s.push.z());
-    sim_detail::collideWithTerrain(rig.world, rig.group, field.geom(), rig.box, body, surface,
+    sim_detail::collideWithTerrain(rig.world, rig.group, field.geom(), rig.geom, body, surface,
                                    contacts);
     {
       sim_detail::OdeRandomScope random(random_state);
-      dWorldQuickStep(rig.world, s.engine.time_step);
+      // The same solver as the robot's, so the rig tests the friction the robot walks with.
+      if (s.engine.direct_solver) {
+        dWorldStep(rig.world, s.engine.time_step);
+      } else {
+        dWorldQuickStep(rig.world, s.engine.time_step);
+      }
     }
     sim_detail::recordContactLoads(contacts);
     dJointGroupEmpty(rig.group);

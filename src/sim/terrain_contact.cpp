@@ -50,6 +50,8 @@ int collideWithTerrain(dWorldID world, dJointGroupID group, dGeomID terrain, dGe
   state.count = 0;
   if (found <= 0) return 0;
 
+  // Faster than this, friction at 1 g of load cannot stop the contact within one step.
+  const double kinetic_speed = std::max(surface.slip_speed, surface.mu * 9.81 * surface.time_step);
   Eigen::Vector3d point_sum = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero();
   for (int k = 0; k < found; ++k) {
@@ -63,6 +65,8 @@ int collideWithTerrain(dWorldID world, dJointGroupID group, dGeomID terrain, dGe
     dVector3 velocity;
     dBodyGetPointVel(body, p.x(), p.y(), p.z(), velocity);
     Eigen::Vector3d fdir = tangentDirection(toEigen(velocity), n, surface.slip_speed);
+    const bool sliding = fdir.squaredNorm() > 0.0 &&
+                         tangentDirection(toEigen(velocity), n, kinetic_speed).squaredNorm() > 0.0;
     if (fdir.squaredNorm() == 0.0 && state.has_load_direction) {
       fdir = tangentDirection(state.load_direction, n, 1e-6);
     }
@@ -73,6 +77,12 @@ int collideWithTerrain(dWorldID world, dJointGroupID group, dGeomID terrain, dGe
     contact.surface.mu = surface.mu;
     contact.surface.soft_erp = surface.soft_erp;
     contact.surface.soft_cfm = surface.soft_cfm;
+    if (sliding) {
+      // Kinetic Coulomb friction is μ·N against the motion and nothing across
+      // it; ODE's second pyramid edge would hold up to another μ·N sideways.
+      contact.surface.mode |= dContactMu2;
+      contact.surface.mu2 = 0.0;
+    }
     if (fdir.squaredNorm() > 0.0) {
       contact.surface.mode |= dContactFDir1;
       contact.fdir1[0] = fdir.x();

@@ -6,7 +6,13 @@
 // foot pushed diagonally can hold up to √2·μ·N (NOTES-ODE.md). To make the
 // friction isotropic, fdir1 is aligned, per contact, with
 //  1. the tangential slip velocity of the body at the contact point, when it
-//     slides (then the friction opposes the motion with exactly μ·N);
+//     slides (then the friction opposes the motion with exactly μ·N). When it
+//     slides faster than friction could stop it within the step (μ·g·h, h the
+//     time step), the second pyramid edge, across the motion, gets no
+//     friction: kinetic Coulomb friction has no sideways part, and with it a
+//     box pushed at 30° to its sliding direction kept sliding straight on.
+//     Slower contacts keep both edges, so that the step's solution can stop
+//     them under any load inside the friction cone;
 //  2. else the tangential friction force this body felt in the previous step
 //     (a static contact holds exactly up to μ·N in the direction it is loaded);
 //  3. else the downhill direction of the contact plane (the load of gravity);
@@ -32,6 +38,7 @@ struct ContactSurface {
   double soft_cfm = 1e-5;    ///< contact constraint force mixing [m/N-ish]
   int max_contacts = 3;      ///< contact points per body and step, 1..kMaxContactsPerBody
   double slip_speed = 1e-4;  ///< tangential speed above which a contact counts as sliding [m/s]
+  double time_step = 0.001;  ///< the world's step [s]: sets the kinetic-friction speed μ·g·h
 };
 
 /// Per-body contact memory, owned by the simulation and kept between steps.

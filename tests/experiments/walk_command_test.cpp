@@ -50,19 +50,20 @@ TEST_F(WalkCommand, WalksAGeneratedTerrainAndWritesItsResults) {
   EXPECT_EQ(j["fell"], false);
   EXPECT_EQ(j["end"], "completed");
   EXPECT_NEAR(j["commanded_heading_deg"].get<double>(), 10.0, 1e-9);
-  EXPECT_EQ(j["simulation"]["solver"], "quickstep");  // the defaults of configs/simulation.yaml
-  EXPECT_EQ(j["simulation"]["solver_iterations"], 20);
+  EXPECT_EQ(j["simulation"]["solver"], "direct");  // the defaults of configs/simulation.yaml
+  EXPECT_NEAR(j["simulation"]["time_step_s"].get<double>(), 1.0 / 150.0, 1e-15);
 }
 
 TEST_F(WalkCommand, TakesTheEngineSettingsFromASimulationFile) {
   const fs::path sim = dir_ / "sim.yaml";
-  std::ofstream(sim) << "solver_iterations: 7\ntime_step: 0.002\n";
+  std::ofstream(sim) << "direct_solver: false\nsolver_iterations: 7\ntime_step: 0.002\n";
   const fs::path out = dir_ / "run";
   const RunResult run = runCli("walk --kind flat --seed 2 --path \"forward 0.04\" --sim " +
                                sim.string() + " --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream in(out / "summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["simulation"]["solver"], "quickstep");
   EXPECT_EQ(j["simulation"]["solver_iterations"], 7);
   EXPECT_DOUBLE_EQ(j["simulation"]["time_step_s"].get<double>(), 0.002);
 

@@ -88,7 +88,7 @@ TEST(WalkRunTest, WalksHalfAMetreStraightOnFlatGroundWithoutFallingOrSlipping) {
   ASSERT_GT(r.trajectory.size(), 100u);
   EXPECT_DOUBLE_EQ(r.trajectory.front().time, 0.0);
   for (std::size_t k = 1; k + 1 < r.trajectory.size(); ++k) {
-    EXPECT_NEAR(r.trajectory[k].time - r.trajectory[k - 1].time, 0.01, 1e-9);
+    EXPECT_NEAR(r.trajectory[k].time - r.trajectory[k - 1].time, 1.0 / 50.0, 1e-9);
   }
   EXPECT_NEAR(r.trajectory.back().time, r.sim_time, 1e-9);
   EXPECT_GE(r.distance, r.displacement);
@@ -134,14 +134,13 @@ TEST(WalkRunTest, WritesTheResultFiles) {
   EXPECT_EQ(columns(stances[0]), columns(stances[1]));
 }
 
-// The opt-in fast engine profile (configs/simulation-fast.yaml: the direct
-// solver at 1/150 s steps) must walk the same walk as well, and repeatably.
-TEST(WalkRunTest, TheFastEngineProfileWalksStraightWithoutSlippingAndRepeats) {
+// The QuickStep engine profile (configs/simulation-quickstep.yaml: 20
+// iterations at 1 ms) must walk the same walk as well, and repeatably.
+TEST(WalkRunTest, TheQuickStepProfileWalksStraightWithoutSlippingAndRepeats) {
   WalkSetup setup = setupFor(plane(1.2), "forward 0.5", 3);
   setup.sim =
-      loadSimulationParams(std::string(FOOTHOLD_SOURCE_DIR) + "/configs/simulation-fast.yaml");
-  ASSERT_TRUE(setup.sim.direct_solver);
-  ASSERT_NEAR(setup.sim.time_step, 1.0 / 150.0, 1e-15);
+      loadSimulationParams(std::string(FOOTHOLD_SOURCE_DIR) + "/configs/simulation-quickstep.yaml");
+  ASSERT_FALSE(setup.sim.direct_solver);
   const WalkResult r = runWalk(setup);
   EXPECT_TRUE(r.completed);
   EXPECT_FALSE(r.fell);
@@ -199,8 +198,15 @@ double meanTilt(const WalkResult& r) {
 }
 
 TEST(WalkRunTest, ImuLevellingKeepsTheTrunkLevelOnASideSlope) {
-  // Walking along a 10° slope that rises to the left.
+  // Walking along a 10° slope that rises to the left, carrying a 1.1 kg
+  // payload. The controller's kinematics alone put the trunk level; what
+  // tilts it is what they cannot see: here the torque-limited servos of the
+  // downhill legs giving under the load (without the payload the rigid legs
+  // of the exact solver keep the tilt under 0.25° unlevelled: nothing to do).
   WalkSetup setup = setupFor(plane(1.0, 10.0, 90.0), "forward 0.2", 2);
+  HexapodParams loaded = setup.model.params();
+  loaded.trunk.mass += 1.1;
+  setup.model = HexapodModel(loaded);
   // The levelling alone: the trunk-over-terrain rule would also raise the
   // trunk by the slope across its grown footprint and change the legs' load.
   setup.gait.trunk_terrain_clearance = 0.0;

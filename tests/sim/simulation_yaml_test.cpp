@@ -37,13 +37,21 @@ TEST(SimulationYaml, ShippedFileHoldsTheDefaults) {
   expectSameParams(p, SimulationParams{});
 }
 
-TEST(SimulationYaml, ShippedFastProfileIsTheDirectSolverAt150Hz) {
-  const SimulationParams p =
-      loadSimulationParams(std::string(FOOTHOLD_SOURCE_DIR) + "/configs/simulation-fast.yaml");
+TEST(SimulationYaml, DefaultIsTheDirectSolverAt150Hz) {
+  const SimulationParams p;
   EXPECT_TRUE(p.direct_solver);
   EXPECT_NEAR(p.time_step, 1.0 / 150.0, 1e-15);
   // Three steps per servo frame, so that the reference noise keeps its rate.
   EXPECT_NEAR(p.servo_frame_period / p.time_step, 3.0, 1e-9);
+}
+
+TEST(SimulationYaml, ShippedQuickStepProfileIsTheIterativeSolverAt1kHz) {
+  const SimulationParams p =
+      loadSimulationParams(std::string(FOOTHOLD_SOURCE_DIR) + "/configs/simulation-quickstep.yaml");
+  EXPECT_FALSE(p.direct_solver);
+  EXPECT_DOUBLE_EQ(p.time_step, 0.001);
+  EXPECT_EQ(p.solver_iterations, 20);
+  EXPECT_DOUBLE_EQ(p.solver_relaxation, 1.3);
 }
 
 TEST(SimulationYaml, EmptyDocumentKeepsDefaults) {

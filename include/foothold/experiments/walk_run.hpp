@@ -90,8 +90,10 @@ struct WalkSetup {
   /// Seed of the run; unset = drawn from std::random_device and the clock
   /// (non-deterministic, as in the paper) and reported in the result.
   std::optional<std::uint64_t> seed;
-  double trajectory_rate = 100.0;  ///< trajectory samples per second [Hz], > 0
-  bool record_trajectory = true;   ///< false: keep no trajectory (data collection)
+  /// Trajectory samples per second [Hz], > 0; rounded to a whole number of
+  /// physics steps (50 Hz: every third step of the default 1/150 s).
+  double trajectory_rate = 50.0;
+  bool record_trajectory = true;  ///< false: keep no trajectory (data collection)
   /// Also collect the viewer's recording (WalkResult::recording,
   /// docs/recording.md). Off by default: without it runWalk records nothing
   /// for the viewer and wraps no provider.

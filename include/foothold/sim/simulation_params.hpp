@@ -13,18 +13,23 @@ namespace foothold {
 
 /// Engine settings and run-ending rules of HexapodSimulation.
 struct SimulationParams {
-  double time_step = 0.001;    ///< fixed physics step [s], in (0, 0.01]
-  int solver_iterations = 20;  ///< QuickStep iterations, 1..1000
-  /// Use ODE's direct solver (dWorldStep, an exact LCP solution, several
-  /// times slower) instead of QuickStep: for checking how much of a measured
-  /// slip is the iterative solver's.
-  bool direct_solver = false;
-  double solver_relaxation = 1.3;  ///< QuickStep successive over-relaxation factor, (0, 2)
-  double erp = 0.2;                ///< global error reduction parameter [-], (0, 1]
-  double cfm = 1e-5;               ///< global constraint force mixing, ≥ 0
-  double contact_erp = 0.2;        ///< error reduction of foot contacts [-], (0, 1]
-  double contact_cfm = 1e-5;       ///< constraint force mixing of foot contacts, ≥ 0
-  int max_contacts_per_foot = 3;   ///< contact points per foot and step, 1..8
+  /// Fixed physics step [s], in (0, 0.01]. 1/150 s: the direct solver's
+  /// slip does not change from 0.5 ms to 8 ms steps, its cost per step does
+  /// not depend on the step, and the 20 ms servo frame is exactly 3 steps
+  /// (docs/simulator.md "Engine profiles").
+  double time_step = 1.0 / 150.0;
+  /// Use ODE's direct solver (dWorldStep, an exact LCP solution each step)
+  /// rather than the iterative QuickStep, whose 20 iterations leave 2.3× the
+  /// slip on rough ground with kinetic friction.
+  bool direct_solver = true;
+  int solver_iterations = 20;  ///< QuickStep iterations, 1..1000 (direct_solver false)
+  double solver_relaxation =
+      1.3;                    ///< QuickStep over-relaxation factor, (0, 2) (direct_solver false)
+  double erp = 0.2;           ///< global error reduction parameter [-], (0, 1]
+  double cfm = 1e-5;          ///< global constraint force mixing, ≥ 0
+  double contact_erp = 0.2;   ///< error reduction of foot contacts [-], (0, 1]
+  double contact_cfm = 1e-5;  ///< constraint force mixing of foot contacts, ≥ 0
+  int max_contacts_per_foot = 3;  ///< contact points per foot and step, 1..8
   /// Period at which the servos take a new noisy reference [s] (a hobby
   /// servo's 50 Hz PWM frame): the reference noise of the model is drawn
   /// once per frame and joint. ≥ time_step.

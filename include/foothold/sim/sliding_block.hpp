@@ -8,6 +8,12 @@
 // and reports how far it slid, so that tests and docs can compare with the
 // closed form: starting from rest, the box slides along the net tangential
 // force F_t when |F_t| > μ·N and then travels ½·(|F_t| − μ·N)/m·t².
+//
+// The body can also be a foot: a sphere that cannot rotate, as a foot at
+// the end of a rigid leg. Its one or two contact points are the robot's
+// case; the box's four coplanar corners are redundant contacts, on which
+// ODE's direct (Dantzig) solver can fail near the friction limit ("LCP
+// internal error"), which a foot never showed (docs/simulator.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -17,9 +23,17 @@
 
 namespace foothold {
 
-/// The box, the push and the engine settings.
+/// The body the rig pushes.
+enum class SlidingBody {
+  kBox,   ///< a box of `size`, laid flat on the surface
+  kFoot,  ///< a sphere of radius `foot_radius` whose rotation is locked
+};
+
+/// The body, the push and the engine settings.
 struct SlidingBlockSetup {
+  SlidingBody body = SlidingBody::kBox;
   Eigen::Vector3d size{0.04, 0.04, 0.02};  ///< box edges along its x, y, z [m], > 0
+  double foot_radius = 0.008;              ///< kFoot: sphere radius [m], > 0 (Ragno's foot)
   double mass = 0.5;                       ///< [kg], > 0
   double friction = 0.5;                   ///< Coulomb coefficient μ [-], > 0
   /// Where the box's centre is put (x, y) [m]; its underside is laid on the
@@ -33,8 +47,8 @@ struct SlidingBlockSetup {
   /// Contact points per step, 1..8: a box on a plane needs its four corners
   /// (with fewer it rocks and slides wrongly).
   int max_contacts = 8;
-  /// time_step, solver_iterations, solver_relaxation, erp / cfm and
-  /// contact_erp / contact_cfm are used.
+  /// time_step, direct_solver, solver_iterations, solver_relaxation,
+  /// erp / cfm and contact_erp / contact_cfm are used.
   SimulationParams engine;
 };
 
