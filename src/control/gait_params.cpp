@@ -3,11 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <string>
 
 #include "foothold/core/error.hpp"
+#include "foothold/core/text_file.hpp"
 
 namespace foothold {
 namespace {
@@ -159,11 +159,7 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
 }
 
 GaitParams loadGaitParams(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read gait file '" + path.string() + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseGaitParams(text.str(), path.filename().string());
+  return parseGaitParams(readTextFile(path, "gait file"), path.filename().string());
 }
 
 }  // namespace foothold

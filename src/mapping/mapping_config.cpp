@@ -3,12 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
-#include <fstream>
 #include <numbers>
 #include <set>
 #include <sstream>
 
 #include "foothold/core/error.hpp"
+#include "foothold/core/text_file.hpp"
 
 namespace foothold {
 namespace {
@@ -112,14 +112,6 @@ YAML::Node parseDocument(std::string_view text, const std::string& source) {
   }
 }
 
-std::string readFile(const std::filesystem::path& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read " + what + " '" + path.string() + "'");
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
-}
-
 // Runs a validate() and prefixes its message with the source.
 template <typename Params>
 void validateFrom(const Params& params, const std::string& source) {
@@ -171,7 +163,7 @@ StructuredLightSensorParams parseSensorParams(std::string_view yaml_text,
 }
 
 StructuredLightSensorParams loadSensorParams(const std::filesystem::path& path) {
-  return parseSensorParams(readFile(path, "sensor config"),
+  return parseSensorParams(readTextFile(path, "sensor config"),
                            "sensor config '" + path.string() + "'");
 }
 
@@ -206,7 +198,7 @@ ElevationMapParams parseElevationMapParams(std::string_view yaml_text,
 
 ElevationMapParams loadElevationMapParams(const std::filesystem::path& path,
                                           const ElevationMapParams& base) {
-  return parseElevationMapParams(readFile(path, "map config"), base,
+  return parseElevationMapParams(readTextFile(path, "map config"), base,
                                  "map config '" + path.string() + "'");
 }
 

@@ -3,12 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <string>
 
 #include "foothold/core/error.hpp"
+#include "foothold/core/text_file.hpp"
 
 namespace foothold {
 namespace {
@@ -117,11 +116,7 @@ SimulationParams parseSimulationParams(std::string_view yaml_text, std::string_v
 }
 
 SimulationParams loadSimulationParams(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read simulation file '" + path.string() + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseSimulationParams(text.str(), path.filename().string());
+  return parseSimulationParams(readTextFile(path, "simulation file"), path.filename().string());
 }
 
 }  // namespace foothold
