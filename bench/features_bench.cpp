@@ -1,4 +1,4 @@
-// Speed of the terrain coefficients K1..K4 (issue targets on one core: one
+// Speed of the terrain coefficients K1..K4 (targets on one core: one
 // 15 × 15 window under 2 µs; a whole 400 × 400 map at ≥ 50 M cells/s).
 #include <benchmark/benchmark.h>
 

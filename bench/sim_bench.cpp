@@ -1,6 +1,6 @@
 // Speed of the physics: the real-time factor (simulated seconds per wall
 // second, on one core) of the hexapod walking with its controller on a rough
-// height field of 400 × 400 cells of 5 mm. Issue target: at least 50×.
+// height field of 400 × 400 cells of 5 mm. Target: at least 50×.
 // Reported as the counter "rtf" (simulated seconds per second of wall
 // time); the variants show where the time goes (the engine profile, solver
 // iterations, terrain, the sensor map).
@@ -76,7 +76,7 @@ void BM_WalkRoughDirect1ms(benchmark::State& state) {
 }
 BENCHMARK(BM_WalkRoughDirect1ms)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// QuickStep at 1 ms with 20 (the engine before session 3), 10 and 40 iterations.
+// QuickStep at 1 ms with 20 (the QuickStep engine profile), 10 and 40 iterations.
 void BM_WalkRoughQuickStep(benchmark::State& state) {
   walk(state, foothold::TerrainKind::kRough, quickStep(static_cast<int>(state.range(0))));
 }

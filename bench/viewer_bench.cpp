@@ -83,7 +83,7 @@ void replay(benchmark::State& state, foothold::ColourLayer colour, bool overlays
   state.SetLabel(context.rendererName());
 }
 
-// The case: all layers (K2 colouring, Q windows, contacts, slip arrows, path).
+// The full case: all layers (K2 colouring, Q windows, contacts, slip arrows, path).
 void BM_ReplayAllLayers(benchmark::State& state) {
   replay(state, foothold::ColourLayer::kK2, true, 4);
 }

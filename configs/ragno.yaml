@@ -1,4 +1,4 @@
-# Ragno, the small hexapod of PAPER.md §III, as foothold models it.
+# Ragno, the small hexapod of Belter et al. 2010 (§III), as foothold models it.
 #
 # This is the default robot file and the reference for the format: every key
 # is explained on its line. Units: metres, kilograms, seconds, N·m; angles in

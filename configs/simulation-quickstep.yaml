@@ -1,6 +1,6 @@
-# The engine of foothold's results up to session 2, as an alternative to the
-# default: ODE's iterative QuickStep solver (20 iterations, over-relaxation
-# 1.3) at 1 ms steps. `foothold walk --sim configs/simulation-quickstep.yaml`.
+# The iterative engine profile, an alternative to the default: ODE's
+# QuickStep solver (20 iterations, over-relaxation 1.3) at 1 ms steps.
+# `foothold walk --sim configs/simulation-quickstep.yaml`.
 #
 # With kinetic Coulomb friction (no sideways friction while a foot slides)
 # QuickStep's 20 iterations do not converge: on rough ground its mean slip is

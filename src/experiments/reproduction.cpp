@@ -449,9 +449,10 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
        {"primitives-K1K2", "random"},
        {"primitives-K1K2K3", "random"}}));
   findings.push_back(comparisonFinding(
-      "fig7.learned_beat_nominal", "Fig. 7 (issue)",
-      "Learned footholds reduce slippage against nominal footholds on rough terrain (the issue's "
-      "requirement; the paper compares with flat ground and random footholds)",
+      "fig7.learned_beat_nominal", "Fig. 7 (extra)",
+      "Learned footholds reduce slippage against nominal footholds on rough terrain (a "
+      "requirement of this reproduction beyond the paper's comparison, which is with flat "
+      "ground and random footholds)",
       fig7_result,
       {{"random-K1K2", "nominal"},
        {"random-K1K2K3", "nominal"},

@@ -1,7 +1,7 @@
 // A branch-free arccos for the per-cell K3 loop.
 //
 // glibc's acos is accurate but branchy: 3–6 ns per call in isolation on this
-// project's machine, and in a first version of the whole-map loop (terrain
+// project's machine, and in a whole-map loop that calls it (terrain
 // data, so the range branches mispredict) it took ~60 % of the time and kept
 // the loop from being vectorised. This version uses the classic split (asin
 // polynomial for |x| ≤ 1/2, half-angle identity beyond) with one polynomial

@@ -47,7 +47,7 @@ WalkSetup setupFor(HeightGrid terrain, const std::string& path, std::uint64_t se
   return s;
 }
 
-// The walk of the issue, 0.5 m straight on flat ground: one test case, so
+// The basic walk, 0.5 m straight on flat ground: one test case, so
 // that it runs once (ctest runs every test case in its own process).
 TEST(WalkRunTest, WalksHalfAMetreStraightOnFlatGroundWithoutFallingOrSlipping) {
   const WalkResult r = runWalk(setupFor(plane(1.2), "forward 0.5"));

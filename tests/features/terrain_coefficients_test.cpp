@@ -71,8 +71,9 @@ double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }
 
 // ---------------------------------------------------------------------------
-// An independent implementation straight from DESIGN.md §4, as the oracle for
-// the optimised paths: explicit neighbour vectors and Eigen cross products.
+// An independent implementation straight from the definitions of
+// docs/features.md, as the oracle for the optimised paths: explicit neighbour
+// vectors and Eigen cross products.
 
 // Ring of 8 neighbours counter-clockwise seen from above, from +x; as (dx, dy)
 // in cells. Rows run along +y (cell (i, j) centre y = origin_y + i·res).

@@ -18,7 +18,7 @@ namespace {
 constexpr double kTolerance = 1e-12;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// PAPER.md §III: Ragno weighs 2.155 kg and fits in a 33 × 30 cm box.
+// Belter et al. 2010, §III: Ragno weighs 2.155 kg and fits in a 33 × 30 cm box.
 constexpr double kRagnoMass = 2.155;
 constexpr double kBoxLong = 0.33;
 constexpr double kBoxShort = 0.30;

@@ -328,7 +328,7 @@ TEST(LegKinematics, BadInputsAreReportedNotCrashed) {
   EXPECT_EQ(toString(IKStatus::kFemurLimit), "femur limit");
 }
 
-// ---- The reachability predicate and the height range of PAPER.md §III ----
+// ---- The reachability predicate and the height range of the paper's §III ----
 
 /// Trunk level over flat ground (z = 0) at `trunk_height` clearance, placed
 /// and turned arbitrarily in the plane.
@@ -401,7 +401,7 @@ TEST(LegReachability, WorldTargetIsSolvedInTheTrunkFrame) {
 
 TEST(LegReachability, NominalStanceReachesTheGroundAtWalkingHeights) {
   const HexapodModel model;
-  // PAPER.md §III: Ragno walks with its trunk 15 to about 70 mm above the ground.
+  // Belter et al. 2010, §III: Ragno walks with its trunk 15 to about 70 mm above the ground.
   for (double height : {0.015, 0.04, 0.07}) {
     EXPECT_TRUE(nominalStanceReachable(model, height)) << "trunk height " << height;
   }
@@ -431,7 +431,7 @@ TEST(LegReachability, WorkspaceEndsNearTwelveCentimetres) {
     const double mid = 0.5 * (low + high);
     (nominalStanceReachable(model, mid) ? low : high) = mid;
   }
-  // PAPER.md §III: "the maximal height of the trunk is 120 mm, [...] the end of
+  // Belter et al. 2010, §III: "the maximal height of the trunk is 120 mm, [...] the end of
   // robot's workspace and the horizontal movement is not possible".
   EXPECT_NEAR(low, 0.12, 0.005);
   // Left legs only: the right ones are their mirror images (tested above).

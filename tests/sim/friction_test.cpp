@@ -1,11 +1,11 @@
 // Friction is isotropic Coulomb friction: a body slides exactly as far as
 // Coulomb's law says, in every direction, on flat ground and on slopes, and
-// holds where the law says it holds. The rig uses the feet's contact code on
-// a foot (a sphere that cannot roll, the robot's case) with each engine
-// profile, and on a box (four corner contacts at once) with QuickStep.
-// (NOTES-ODE.md records ODE's default friction pyramid, which held a box
-// pushed diagonally at up to √2·μ; docs/simulator.md why the box is not run
-// with the direct solver.)
+// holds where the law says it holds. The rig uses the feet's contact code on a
+// foot (a sphere that cannot roll, the robot's case) with each engine profile,
+// and on a box (four corner contacts at once) with QuickStep. (ODE's default
+// friction pyramid holds a box pushed diagonally at up to √2·μ;
+// docs/simulator.md "Contacts and friction" has the fix and why the box is not
+// run with the direct solver.)
 #include <gtest/gtest.h>
 
 #include <algorithm>

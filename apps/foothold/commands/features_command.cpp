@@ -145,8 +145,9 @@ void addFeaturesCommand(CLI::App& app) {
   auto options = std::make_shared<FeaturesOptions>();
   CLI::App* sub = app.add_subcommand(
       "features",
-      "Compute the terrain coefficients K1..K4 of every cell of a height map (DESIGN.md §4) "
-      "and write them as a CSV table i,j,x,y,z,K1,K2,K3,K4 (nan where undefined). "
+      "Compute the terrain coefficients K1..K4 of every cell of a height map (Belter et al. "
+      "2010, §IV-C) and write them as a CSV table i,j,x,y,z,K1,K2,K3,K4 (nan where "
+      "undefined). "
       "See docs/features.md.");
   sub->add_option("--map", options->map, "Height map, .csv or .png (with YAML sidecar).")
       ->required()

@@ -16,7 +16,7 @@
 
 namespace foothold {
 
-/// When the swing legs choose their footholds (PAPER.md §IV-B).
+/// When the swing legs choose their footholds (Belter et al. 2010, §IV-B).
 enum class FootholdTiming {
   /// At the end of the nominal swing, then move over the chosen cell and put
   /// the foot down (the paper's timing; default).

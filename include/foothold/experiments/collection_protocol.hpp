@@ -1,20 +1,20 @@
-// The two data-collection protocols of PAPER.md §V-A, as data.
+// The two data-collection protocols of Belter et al. 2010, §V-A, as data.
 //
 // random: the robot walks a straight path over a fresh random rough terrain
 // per trial and puts every foot on a uniformly random reachable cell of its
 // 15 × 15 window (the `random` planner); every stance with a slip value is
 // one sample.
 //
-// primitives (DESIGN.md §4): every ground primitive, at every height and
-// yaw of the protocol, is stamped into flat ground under the three feet of
-// one tripod, at the footholds those feet take in their first stance of a
-// flat-ground walk (found once by a probe walk with nominal footholds); the
-// robot walks the same short path with the random planner, so each of those
-// feet lands at a random offset inside its window on the primitive, and
-// the slip of that stance is the sample. A configuration is (primitive,
-// height, yaw, tripod); trial t runs configuration t mod C, so more trials
-// than C repeat the sweep with new random offsets. docs/experiments.md has
-// the reasons (two tripods in separate trials: same-side neighbours of the
+// primitives (docs/design.md "Ground primitives"): every ground primitive, at
+// every height and yaw of the protocol, is stamped into flat ground under the
+// three feet of one tripod, at the footholds those feet take in their first
+// stance of a flat-ground walk (found once by a probe walk with nominal
+// footholds); the robot walks the same short path with the random planner, so
+// each of those feet lands at a random offset inside its window on the
+// primitive, and the slip of that stance is the sample. A configuration is
+// (primitive, height, yaw, tripod); trial t runs configuration t mod C, so more
+// trials than C repeat the sweep with new random offsets. docs/experiments.md
+// has the reasons (two tripods in separate trials: same-side neighbours of the
 // two tripods are only 9.5 cm apart, less than two footprints).
 //
 // The protocol is plain data with a canonical JSON description: two sample
@@ -57,7 +57,7 @@ struct RandomStrategyParams {
 
 /// The ground-primitive strategy.
 struct PrimitiveStrategyParams {
-  /// Primitives swept (default all seven, DESIGN.md §4 order).
+  /// Primitives swept (default all seven, in kGroundPrimitives order).
   std::vector<PrimitiveKind> kinds{kGroundPrimitives.begin(), kGroundPrimitives.end()};
   /// Heights swept [m], each in [0, 0.04]; default 0, 1, 2, 3, 4 cm.
   std::vector<double> heights{0.0, 0.01, 0.02, 0.03, 0.04};

@@ -1,4 +1,5 @@
-// The evaluation of PAPER.md Fig. 7: learned footholds against the baselines.
+// The evaluation of the paper's Fig. 7 (Belter et al. 2010, §VI): learned
+// footholds against the baselines.
 //
 // Four decision surfaces are learned (random-terrain data and primitive
 // data, each with inputs K1,K2 and K1,K2,K3); then every condition walks the

@@ -1,9 +1,9 @@
 // The paper's findings and plain verdicts on them.
 //
-// A reproduction sets each finding of the paper (DESIGN.md §5) beside
-// foothold's measured number and a verdict — reproduced, partly, or not
-// reproduced — decided by a rule fixed before any number is seen and
-// written next to the verdict, never by hand.
+// A reproduction sets each finding of the paper (docs/design.md "The paper's
+// findings") beside foothold's measured number and a verdict — reproduced,
+// partly, or not reproduced — decided by a rule fixed before any number is seen
+// and written next to the verdict, never by hand.
 //
 // Fig. 7's findings compare conditions. All conditions walk the same
 // terrains with the same walk seeds, so the comparison is paired: for each

@@ -2,13 +2,13 @@
 //
 // reproducePaper runs, into one directory: both data collections, the four
 // decision surfaces with Figs. 4 and 5, the Fig. 6 window, the Fig. 7
-// comparison (on the true terrain and again on the structured-light
-// sensor's map), and the rocky scenario of Figs. 8–10 with the best learned
-// surface; then it writes report.md and report.json, which set each of the
-// paper's findings (DESIGN.md §5) beside foothold's measured numbers and a
-// plain verdict (findings.hpp). Nothing in it is tuned towards the paper:
-// the protocols are fixed by reproductionPlan, and a finding that does not
-// reproduce is reported with its data.
+// comparison (on the true terrain and again on the structured-light sensor's
+// map), and the rocky scenario of Figs. 8–10 with the best learned surface;
+// then it writes report.md and report.json, which set each of the paper's
+// findings (docs/design.md "The paper's findings") beside foothold's measured
+// numbers and a plain verdict (findings.hpp). Nothing in it is tuned towards
+// the paper: the protocols are fixed by reproductionPlan, and a finding that
+// does not reproduce is reported with its data.
 //
 // Two sizes: the full plan (finishes within an hour on 2 cores) and the
 // quick plan (within ten minutes), which sweeps fewer primitive heights and

@@ -1,4 +1,4 @@
-// The rocky-terrain scenario of PAPER.md Figs. 8–10.
+// The rocky-terrain scenario of the paper's Figs. 8–10 (Belter et al. 2010, §VI).
 //
 // On the rocky mock-up (terrain/rocky_terrain.hpp: boulders over 13 cm
 // beside a corridor whose stones reach 6.5 cm) the robot walks the paper's

@@ -1,6 +1,7 @@
 // Terrain coefficients K1..K4: what foothold knows about a candidate foothold.
 //
-// For a cell of an elevation map (PAPER.md eq. 1–5, DESIGN.md §4):
+// For a cell of an elevation map (Belter et al. 2010, §IV-C, eqs. 1–5;
+// docs/features.md settles the open points):
 //  - K1 = Σ (z_c − z_n) over the 8 neighbours [m]: > 0 on a top edge or bump,
 //    < 0 in a hole, 0 on any plane;
 //  - K2 = Σ |z_c − z_n| [m]: grows with slope and roughness;

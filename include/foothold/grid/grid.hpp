@@ -1,12 +1,12 @@
 // Regular 2-D grids over the ground plane: the shape every foothold map has.
 //
-// A grid is rows × cols cells of side `resolution` metres. Cell (i, j) — row
-// i, column j — has its centre at x = origin_x + j·res, y = origin_y + i·res
-// (DESIGN.md §3), so rows run along y and columns along x, and a CSV map's
-// line i is row i. Heights are metres, NaN means unknown. The geometry is a
-// plain value (GridGeometry) with stateless cell arithmetic, shared by the
-// several layers (elevation, certainty, features) that describe one area, as
-// in grid_map.
+// A grid is rows × cols cells of side `resolution` metres. Cell (i, j) — row i,
+// column j — has its centre at x = origin_x + j·res, y = origin_y + i·res
+// (docs/design.md "Conventions"), so rows run along y and columns along x, and
+// a CSV map's line i is row i. Heights are metres, NaN means unknown. The
+// geometry is a plain value (GridGeometry) with stateless cell arithmetic,
+// shared by the several layers (elevation, certainty, features) that describe
+// one area, as in grid_map.
 #pragma once
 
 #include <Eigen/Core>

@@ -5,7 +5,7 @@
 // the training bounds: u_i = (K_i − mid_i) / half_range_i. Scaling keeps the
 // least-squares problem well conditioned whatever the units of K; the fit
 // uses a rank-revealing factorisation (column-pivoting Householder QR, or SVD
-// as a cross-check), never the normal equations of PAPER.md eq. 7, which
+// as a cross-check), never the normal equations of the paper's eq. 7, which
 // square the condition number. A design that cannot determine the polynomial
 // (too few points, an input that never varies, …) is an InputError, not a
 // garbage fit.

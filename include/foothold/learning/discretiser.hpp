@@ -1,4 +1,4 @@
-// Discretisation of a slip point cloud into bin means (PAPER.md §V.B, Fig. 4).
+// Discretisation of a slip point cloud into bin means (Belter et al. 2010, §V-B, Fig. 4).
 //
 // Raw samples are ambiguous: feet put on cells with the same coefficients
 // slip by different amounts. The discretiser lays a regular grid over the

@@ -1,4 +1,4 @@
-// The monomial basis of a decision surface (PAPER.md eq. 6).
+// The monomial basis of a decision surface (Belter et al. 2010, eq. 6, §V-B).
 //
 // A full multivariate polynomial of total degree ≤ D in n variables has
 // C(n + D, D) monomials x1^e1 · … · xn^en with e1 + … + en ≤ D. The basis

@@ -1,8 +1,9 @@
 // Slip samples: what the robot measured where it put its feet.
 //
 // One sample is the terrain coefficients K1..K4 of the cell a foot landed on
-// and the slip r = d/|f| measured over that stance (DESIGN.md §4). The file
-// format is CSV with a header (csv_table.hpp):
+// and the slip r = d/|f| measured over that stance (Belter et al. 2010, §V;
+// docs/design.md "Slippage"). The file format is CSV with a header
+// (csv_table.hpp):
 //
 //   K1,K2,K3,K4,slip[,descriptive columns...]
 //

@@ -3,7 +3,7 @@
 // The map is what the sensor updates and the foothold selector reads: per
 // cell an elevation h [m] and a certainty c (a small count, 0 = unknown), as
 // in the Certainty Assisted Spatial filter of Ye & Borenstein (2004) that the
-// paper uses (DESIGN.md §4). A measured point z in a cell:
+// paper uses (Belter et al. 2010, §IV-A). A measured point z in a cell:
 //  - c = 0: h = z, c = 1;
 //  - |z − h| within the consistency gate (gate_sigmas · σ + gate_margin, σ² =
 //    sensor noise at that range² + pose position σ² + (range · pose angle σ)²):
@@ -103,7 +103,8 @@ struct IntegrationStats {
   int holes_filled = 0;         ///< unknown cells inferred
 };
 
-/// The mutable map a sensor updates (DESIGN.md §2).
+/// The mutable map a sensor updates (the state half of the model/state split,
+/// docs/architecture.md).
 class ElevationMap {
  public:
   /// Window centred on the lattice cell nearest `centre` [m]; the lattice has a

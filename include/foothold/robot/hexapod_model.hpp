@@ -6,10 +6,11 @@
 // noise figures the simulator reproduces — lives here, validated once at
 // construction and read-only afterwards (the Model half of a Pinocchio-style
 // Model/Data split; the robot's joint angles and pose are state kept
-// elsewhere). The defaults describe Ragno (PAPER.md §III): 2.155 kg, fits in a
-// 33 × 30 cm box, walks with the trunk 15–70 mm above the ground, 120 mm being
-// the end of its workspace. configs/ragno.yaml holds the same numbers, with a
-// comment on every line; docs/robot.md explains the conventions.
+// elsewhere). The defaults describe Ragno (Belter et al. 2010, §III):
+// 2.155 kg, fits in a 33 × 30 cm box, walks with the trunk 15–70 mm above the
+// ground, 120 mm being the end of its workspace. configs/ragno.yaml holds the
+// same numbers, with a comment on every line; docs/robot.md explains the
+// conventions.
 //
 // Conventions (all SI, angles in radians):
 // - Trunk frame: origin at the centre of the trunk box, x forward, y left,

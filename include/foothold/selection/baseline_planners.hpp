@@ -1,4 +1,5 @@
-// Baseline foothold planners for the experiments (issue 3, PAPER.md Fig. 7).
+// Baseline foothold planners for the experiments (the comparisons of the
+// paper's Fig. 7, Belter et al. 2010, §VI).
 //
 // The learned selector is compared against:
 //  - nominal: the flat-ground gait's foothold, whatever the terrain (no selection);

@@ -1,4 +1,5 @@
-// Learned foothold selection (PAPER.md eq. 9, DESIGN.md §4 "Selection").
+// Learned foothold selection (Belter et al. 2010, eq. 9, §V-C and §VI;
+// docs/selection.md).
 //
 // For each cell of the W × W window around the nominal foothold the selector
 // computes Q = P(inputs) + k·K4 — P the decision surface's predicted slip, K4
