@@ -73,33 +73,13 @@ bool placementAllows(const RockyTerrainParams& params, RockPlacement placement, 
   return false;
 }
 
-// z ← max(z, rock) over the rock's bounding box.
+// z ← max(z, rock) over the rock's footprint.
 void drawRock(HeightGrid& grid, const Rock& rock) {
-  const GridGeometry& g = grid.geometry();
-  const double a = rock.semi_major;
-  const int i0 = std::max(
-      0, static_cast<int>(std::floor((rock.centre.y() - a - g.origin.y()) / g.resolution)));
-  const int i1 = std::min(
-      g.rows - 1, static_cast<int>(std::ceil((rock.centre.y() + a - g.origin.y()) / g.resolution)));
-  const int j0 = std::max(
-      0, static_cast<int>(std::floor((rock.centre.x() - a - g.origin.x()) / g.resolution)));
-  const int j1 = std::min(
-      g.cols - 1, static_cast<int>(std::ceil((rock.centre.x() + a - g.origin.x()) / g.resolution)));
-  const double c = std::cos(rock.yaw);
-  const double s = std::sin(rock.yaw);
-  const double inv_a2 = 1.0 / (a * a);
-  const double inv_b2 = 1.0 / (rock.semi_minor * rock.semi_minor);
-  for (int i = i0; i <= i1; ++i) {
-    const double dy = g.origin.y() + i * g.resolution - rock.centre.y();
-    for (int j = j0; j <= j1; ++j) {
-      const double dx = g.origin.x() + j * g.resolution - rock.centre.x();
-      const double u = c * dx + s * dy;
-      const double v = -s * dx + c * dy;
-      const double rho2 = u * u * inv_a2 + v * v * inv_b2;
-      if (rho2 >= 1.0) continue;
-      grid(i, j) = std::max(grid(i, j), rock.height * std::sqrt(1.0 - rho2));
-    }
-  }
+  terrain_detail::forEachCellInEllipse(grid.geometry(), rock.centre, rock.semi_major,
+                                       rock.semi_minor, rock.yaw, [&](int i, int j, double rho2) {
+                                         grid(i, j) = std::max(grid(i, j),
+                                                               rock.height * std::sqrt(1.0 - rho2));
+                                       });
 }
 
 }  // namespace
