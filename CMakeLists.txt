@@ -52,7 +52,7 @@ function(foothold_add_module name)
     PRIVATE foothold_compile_options ${ARG_PRIVATE_DEPENDS})
 endfunction()
 
-# Modules in layer order (DESIGN.md §2): each depends only on earlier ones.
+# Modules in layer order (docs/architecture.md): each depends only on earlier ones.
 foreach(module core grid terrain mapping features learning robot selection control sim experiments viewer)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})

@@ -21,5 +21,6 @@ void addScenarioCommand(CLI::App& app);
 void addReproduceCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
+void addGauntletCommand(CLI::App& app);
 
 }  // namespace foothold::cli

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   addMergeCommand(app);
   addEvaluateCommand(app);
   addScenarioCommand(app);
+  addGauntletCommand(app);
   addReproduceCommand(app);
   addViewCommand(app);
   addRenderCommand(app);

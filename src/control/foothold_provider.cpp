@@ -8,7 +8,8 @@ namespace foothold {
 
 bool isFootholdReachableForRequest(const HexapodModel& model, const FootholdRequest& request,
                                    const Eigen::Vector3d& foothold) {
-  return isFootholdReachable(model, request.leg, request.trunk_at_touchdown, foothold) &&
+  return !(foothold.z() < request.lowest_height) &&
+         isFootholdReachable(model, request.leg, request.trunk_at_touchdown, foothold) &&
          isFootholdReachable(model, request.leg, request.trunk_at_lift_off, foothold);
 }
 

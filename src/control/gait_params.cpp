@@ -60,6 +60,7 @@ void GaitParams::validate() const {
   requireRange(adjust_clearance, 0.0, 0.05, false, "adjust_clearance");
   requireRange(swing_margin, 0.0, 0.1, false, "swing_margin");
   requireRange(trunk_terrain_clearance, 0.0, 0.1, false, "trunk_terrain_clearance");
+  requireRange(trunk_support_clearance, 0.0, 0.1, false, "trunk_support_clearance");
   requireRange(height_rate, 0.0, 1.0, true, "height_rate");
   requireRange(height_search_step, 0.0, 0.05, true, "height_search_step");
   requireRange(levelling_gain, 0.0, 50.0, false, "levelling_gain");
@@ -99,6 +100,7 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
       {"adjust_clearance", &p.adjust_clearance, 1.0},
       {"swing_margin", &p.swing_margin, 1.0},
       {"trunk_terrain_clearance", &p.trunk_terrain_clearance, 1.0},
+      {"trunk_support_clearance", &p.trunk_support_clearance, 1.0},
       {"height_rate", &p.height_rate, 1.0},
       {"height_search_step", &p.height_search_step, 1.0},
       {"levelling_gain", &p.levelling_gain, 1.0},

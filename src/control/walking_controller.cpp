@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "foothold/control/trunk_clearance.hpp"
 #include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/leg_kinematics.hpp"
@@ -21,9 +22,6 @@ constexpr double kTravelStart = 0.1;
 constexpr double kTravelEnd = 0.9;
 // A chosen foothold closer than this to the nominal one needs no adjust move [m].
 constexpr double kSameFoothold = 1e-3;
-// Margin around the trunk's footprint when the body height keeps it clear of
-// the terrain under it [m].
-constexpr double kTrunkFootprintMargin = 0.02;
 
 // Minimum-jerk blend 0 → 1 of s ∈ [0, 1].
 double minimumJerk(double s) {
@@ -93,6 +91,11 @@ LegPhase WalkingController::legPhase(int leg) const {
   return legs_[static_cast<std::size_t>(leg)].phase;
 }
 
+const Eigen::Vector3d& WalkingController::plannedFootCentre(int leg) const {
+  requireValidLeg(leg);
+  return legs_[static_cast<std::size_t>(leg)].centre;
+}
+
 double WalkingController::durationBound() const noexcept {
   // Transfer plus the slowest possible placement (adjust, then the deepest
   // descent) per half-cycle, and the two standing phases; doubled.
@@ -120,6 +123,18 @@ void WalkingController::composeCommandedPose() {
   commanded_ = poseFromRollPitchYaw(position_, roll_correction_, pitch_correction_, yaw_);
 }
 
+void WalkingController::start(const RobotSensors& sensors, double trunk_height) {
+  const StanceParams& stance = model_->stance();
+  if (!(trunk_height >= stance.min_trunk_height - 1e-12 &&
+        trunk_height <= stance.max_trunk_height + 1e-12)) {
+    throw InputError("walking controller: start trunk height " + std::to_string(trunk_height) +
+                     " m is outside the robot's range [" + std::to_string(stance.min_trunk_height) +
+                     ", " + std::to_string(stance.max_trunk_height) + "] m");
+  }
+  trunk_height_ = trunk_height;
+  start(sensors);
+}
+
 void WalkingController::start(const RobotSensors& sensors) {
   const RollPitchYaw rpy = rollPitchYaw(sensors.trunk_pose.linear());
   position_ = sensors.trunk_pose.translation();
@@ -135,6 +150,7 @@ void WalkingController::start(const RobotSensors& sensors) {
     leg.hold = commanded_ * legFK(*model_, l, sensors.joint_angles[static_cast<std::size_t>(l)]);
     leg.target = leg.hold;
     leg.touchdown_in_trunk = commanded_.inverse() * leg.hold;
+    leg.centre = leg.hold;
     leg.stance_counted = true;
     foothold_heights_[static_cast<std::size_t>(l)] = leg.hold.z() - radius;
   }
@@ -147,7 +163,11 @@ void WalkingController::start(const RobotSensors& sensors) {
   unreachable_targets_ = 0;
   clamped_swing_targets_ = 0;
   stance_clamped_ = false;
-  terrain_under_trunk_ = -std::numeric_limits<double>::infinity();
+  // The body height rule holds from the first control step: the trunk
+  // must not settle onto a stone it stands over.
+  terrain_under_trunk_ = gait_.trunk_terrain_clearance > 0.0 || gait_.trunk_support_clearance > 0.0
+                             ? terrainUnderTrunk(position_.head<2>(), yaw_)
+                             : -std::numeric_limits<double>::infinity();
   last_time_ = sensors.time;
   stage_ = Stage::kStandStart;
   stage_start_ = sensors.time;
@@ -174,17 +194,10 @@ const RobotCommand& WalkingController::update(const RobotSensors& sensors) {
         pitch_correction_ - gait_.levelling_gain * sensors.imu_pitch * dt, -limit, limit);
   }
 
-  // Body height: the mean of the last six footholds plus the clearance.
-  double z_target = supportHeight() + model_->trunkOriginHeight(trunk_height_);
-  // Optional: keep the trunk's underside clear of the mapped terrain under it.
-  if (gait_.trunk_terrain_clearance > 0.0 && std::isfinite(terrain_under_trunk_)) {
-    // ... but never above what the legs allow over the footholds.
-    const double highest =
-        supportHeight() + model_->trunkOriginHeight(model_->stance().max_trunk_height);
-    z_target = std::clamp(
-        terrain_under_trunk_ + gait_.trunk_terrain_clearance + 0.5 * model_->trunk().size.z(),
-        z_target, std::max(z_target, highest));
-  }
+  // Body height: the mean of the last six footholds plus the clearance,
+  // and (optionally) the underside clear of the mapped terrain under it.
+  const double z_target = trunkOriginOverFootholds(
+      *model_, supportHeight(), trunk_height_, terrain_under_trunk_, gait_.trunk_terrain_clearance);
   const double dz_max = gait_.height_rate * dt;
   position_.z() += std::clamp(z_target - position_.z(), -dz_max, dz_max);
 
@@ -249,7 +262,7 @@ void WalkingController::beginHalfCycle(const RobotSensors& sensors) {
   start_yaw_ = yaw_;
   end_xy_ = start_xy_ + rotate(start_yaw_, Eigen::Vector2d(cycle.motion.dx, cycle.motion.dy));
   end_yaw_ = start_yaw_ + cycle.motion.dyaw;
-  if (gait_.trunk_terrain_clearance > 0.0) {
+  if (gait_.trunk_terrain_clearance > 0.0 || gait_.trunk_support_clearance > 0.0) {
     terrain_under_trunk_ =
         std::max(terrainUnderTrunk(start_xy_, start_yaw_), terrainUnderTrunk(end_xy_, end_yaw_));
   }
@@ -317,24 +330,7 @@ void WalkingController::planApproach(Leg& leg, const Eigen::Vector3d& foothold) 
 }
 
 double WalkingController::terrainUnderTrunk(const Eigen::Vector2d& xy, double yaw) const {
-  // Highest known terrain under the trunk's footprint grown by
-  // kTrunkFootprintMargin on every side, sampled every 1 cm: the trunk drifts
-  // from its commanded path by a few centimetres when feet slip.
-  const Eigen::Vector3d& size = model_->trunk().size;
-  const double length = size.x() + 2.0 * kTrunkFootprintMargin;
-  const double width = size.y() + 2.0 * kTrunkFootprintMargin;
-  const int nx = static_cast<int>(std::ceil(length / 0.01)) + 1;
-  const int ny = static_cast<int>(std::ceil(width / 0.01)) + 1;
-  double highest = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < nx; ++i) {
-    for (int j = 0; j < ny; ++j) {
-      const Eigen::Vector2d local(length * (static_cast<double>(i) / (nx - 1) - 0.5),
-                                  width * (static_cast<double>(j) / (ny - 1) - 0.5));
-      const double z = provider_->terrainHeight(xy + rotate(yaw, local));
-      if (std::isfinite(z)) highest = std::max(highest, z);
-    }
-  }
-  return highest;
+  return highestTerrainUnderTrunk(*model_, *provider_, xy, yaw);
 }
 
 double WalkingController::clearanceAlong(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
@@ -368,6 +364,33 @@ void WalkingController::chooseFootholds(const std::array<int, 3>& group) {
       end_xy_ + rotate(end_yaw_, Eigen::Vector2d(cycle.next.dx, cycle.next.dy));
   const double lift_yaw = end_yaw_ + cycle.next.dyaw;
   const double support = supportHeight();
+  // The body-clearance bound (trunk_support_clearance): the six footholds'
+  // mean must stay at or above support_min. The three stance feet keep their
+  // footholds (the ring slots the swing legs do not overwrite); the swing legs
+  // are bounded one after the other, the later ones counted at their
+  // expected height until chosen.
+  const double support_min =
+      gait_.trunk_support_clearance > 0.0 && std::isfinite(terrain_under_trunk_)
+          ? terrain_under_trunk_ + gait_.trunk_support_clearance - model_->stance().max_trunk_height
+          : -std::numeric_limits<double>::infinity();
+  double stance_sum = 0.0;
+  for (int k = 3; k < kLegCount; ++k)
+    stance_sum +=
+        foothold_heights_[static_cast<std::size_t>((next_foothold_slot_ + k) % kLegCount)];
+  std::array<double, 3> expected{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    expected[i] =
+        std::max(legs_[static_cast<std::size_t>(group[i])].choice.position.z(), stance_sum / 3.0);
+  }
+  auto lowestFor = [&](std::size_t i, const std::array<ProvidedFoothold, 3>& chosen) {
+    if (!std::isfinite(support_min)) return support_min;
+    double others = stance_sum;
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (j < i) others += chosen[j].found ? chosen[j].position.z() : expected[j];
+      if (j > i) others += expected[j];
+    }
+    return kLegCount * support_min - others;
+  };
   auto requestFor = [&](int l, double h) {
     const Leg& leg = legs_[static_cast<std::size_t>(l)];
     FootholdRequest r;
@@ -396,7 +419,9 @@ void WalkingController::chooseFootholds(const std::array<int, 3>& group) {
       std::array<ProvidedFoothold, 3> answers{};
       bool all = true;
       for (std::size_t i = 0; i < 3; ++i) {
-        answers[i] = provider_->choose(requestFor(group[i], h));
+        FootholdRequest request = requestFor(group[i], h);
+        request.lowest_height = lowestFor(i, answers);
+        answers[i] = provider_->choose(request);
         all = all && answers[i].found;
       }
       if (!have_first) {
@@ -534,15 +559,18 @@ void WalkingController::computeJointTargets(const RobotSensors& sensors) {
   options.clamp_to_limits = true;
   bool stance_clamped = false;
   bool swing_clamped = false;
+  std::uint8_t clamped_legs = 0;
   for (int l = 0; l < kLegCount; ++l) {
     const Leg& leg = legs_[static_cast<std::size_t>(l)];
     const bool stance = leg.phase == LegPhase::kStance;
     const IKResult ik =
         solveLegIK(*model_, l, world_to_trunk * (stance ? leg.hold : leg.target), options);
     if (!ik.ok) (stance ? stance_clamped : swing_clamped) = true;
+    if (!ik.ok && stance) clamped_legs |= static_cast<std::uint8_t>(1U << l);
     command_.joint_targets[static_cast<std::size_t>(l)] = ik.angles;
   }
   stance_clamped_ = stance_clamped;
+  clamped_stance_legs_ = clamped_legs;
   if (stance_clamped) ++unreachable_targets_;
   if (swing_clamped) ++clamped_swing_targets_;
 }

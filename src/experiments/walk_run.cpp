@@ -176,6 +176,44 @@ class RecordingProvider final : public FootholdProvider {
   WalkRecording* recording_;
 };
 
+// What the walk knows at the moment of a fall (fall_cause.hpp).
+FallEvidence fallEvidence(const HexapodSimulation& sim, const WalkingController& controller,
+                          const HeightGrid& terrain,
+                          const std::array<double, kLegCount>& last_out_of_reach) {
+  const SimulationTruth& t = sim.truth();
+  FallEvidence e;
+  e.status = sim.status();
+  e.time = t.time;
+  e.roll = t.roll;
+  e.pitch = t.pitch;
+  e.last_out_of_reach = last_out_of_reach;
+  for (int l = 0; l < kLegCount; ++l) {
+    const auto ls = static_cast<std::size_t>(l);
+    const LegPhase phase = controller.legPhase(l);
+    if (phase == LegPhase::kStance || phase == LegPhase::kDescend) {
+      e.foot_drop[ls] = controller.plannedFootCentre(l).z() - t.foot_centre[ls].z();
+    }
+  }
+  // The lowest point of the underside relative to the terrain, on a 1 cm grid.
+  const Eigen::Vector3d& size = sim.model().trunk().size;
+  const int nx = static_cast<int>(std::ceil(size.x() / 0.01)) + 1;
+  const int ny = static_cast<int>(std::ceil(size.y() / 0.01)) + 1;
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      const Eigen::Vector3d local(size.x() * (static_cast<double>(i) / (nx - 1) - 0.5),
+                                  size.y() * (static_cast<double>(j) / (ny - 1) - 0.5),
+                                  -0.5 * size.z());
+      const Eigen::Vector3d p = t.trunk_pose * local;
+      const double clearance = p.z() - interpolateHeight(terrain, p.head<2>());
+      if (std::isfinite(clearance) && !(clearance >= e.lowest_underside_clearance)) {
+        e.lowest_underside_clearance = clearance;
+        e.lowest_underside_point = p;
+      }
+    }
+  }
+  return e;
+}
+
 void validateSetup(const WalkSetup& setup) {
   if (setup.path.empty()) throw InputError("walk: the path has no segment");
   if (!(std::isfinite(setup.trajectory_rate) && setup.trajectory_rate > 0.0)) {
@@ -259,10 +297,18 @@ WalkResult runWalk(const WalkSetup& setup) {
 
   HexapodSimulation sim(model, setup.terrain, setup.sim, result.seed);
   result.start = setup.start.value_or(defaultStart(setup.terrain, model, setup.sim));
-  const double trunk_height = setup.gait.trunk_height.value_or(model.stance().trunk_height);
-  const StandingPose standing = standingPose(
-      model, [&sim](const Eigen::Vector2d& xy) { return sim.surfaceHeight(xy); },
-      result.start.head<2>(), result.start.z(), trunk_height, 0.0005);
+  // The start posture: six footholds chosen by the run's planner (its own
+  // instance, so that the walk's random draws do not depend on it).
+  const StandingPose standing = [&] {
+    std::unique_ptr<FootholdPlanner> start_planner =
+        makePlanner(setup.planner, result.seed ^ 0x2545f4914f6cdd1dULL);
+    PlannerFootholdProvider start_provider(model, *start_planner, setup.terrain);
+    return chooseStandingPose(model, setup.gait, start_provider, result.start.head<2>(),
+                              result.start.z(), setup.start_area);
+  }();
+  result.stood = Eigen::Vector3d(standing.trunk_pose.translation().x(),
+                                 standing.trunk_pose.translation().y(), result.start.z());
+  result.start_trunk_height = standing.trunk_height;
   sim.place(standing.trunk_pose, standing.joints);
 
   // Planner and the map it reads.
@@ -295,7 +341,7 @@ WalkResult runWalk(const WalkSetup& setup) {
   }
 
   WalkingController controller(model, setup.gait, planBodySteps(setup.path, setup.gait), *provider);
-  controller.start(sim.sensors());
+  controller.start(sim.sensors(), standing.trunk_height);
   if (mapping) mapping->update(sim.time(), sim.truth().trunk_pose);
 
   // Every leg starts in a stance that began without a search.
@@ -365,6 +411,8 @@ WalkResult runWalk(const WalkSetup& setup) {
   }
   sample();
 
+  std::array<double, kLegCount> last_out_of_reach{};
+  last_out_of_reach.fill(kNaN);
   const double time_limit = controller.durationBound();
   while (true) {
     if (controller.finished()) {
@@ -410,6 +458,11 @@ WalkResult runWalk(const WalkSetup& setup) {
         open[l] = record;
       }
     }
+    if (const std::uint8_t clamped = controller.clampedStanceLegs(); clamped != 0) {
+      for (int l = 0; l < kLegCount; ++l) {
+        if ((clamped >> l) & 1U) last_out_of_reach[static_cast<std::size_t>(l)] = sim.time();
+      }
+    }
     sim.step(command);
     for (auto& record : open) {
       if (record) trackContact(*record);
@@ -426,6 +479,8 @@ WalkResult runWalk(const WalkSetup& setup) {
       if (isFall(sim.status())) {
         result.fell = true;
         result.fall_time = sim.time();
+        result.fall_cause =
+            classifyFall(fallEvidence(sim, controller, setup.terrain, last_out_of_reach));
       }
       break;
     }
@@ -533,6 +588,17 @@ void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
   nlohmann::json j;
   j["fell"] = r.fell;
   j["fall_time_s"] = numberOrNull(r.fall_time);
+  if (r.fell) {
+    j["fall_cause"] = {
+        {"class", std::string(toString(r.fall_cause.kind))},
+        {"body_part", r.fall_cause.body_part},
+        {"leg", r.fall_cause.leg >= 0 ? nlohmann::json(std::string(legName(r.fall_cause.leg)))
+                                      : nlohmann::json(nullptr)},
+        {"time_s", numberOrNull(r.fall_cause.time)},
+        {"detail", r.fall_cause.detail}};
+  } else {
+    j["fall_cause"] = nullptr;
+  }
   j["end"] = endReason(r);
   j["completed"] = r.completed;
   j["timed_out"] = r.timed_out;
@@ -559,6 +625,8 @@ void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
   j["select_at"] = std::string(toString(setup.gait.select_at));
   j["robot"] = setup.model.name();
   j["start"] = {{"x", r.start.x()}, {"y", r.start.y()}, {"yaw_deg", r.start.z() * kRadToDeg}};
+  j["start_posture"] = {
+      {"x", r.stood.x()}, {"y", r.stood.y()}, {"trunk_height_m", r.start_trunk_height}};
   // The engine settings change the slip a run measures: a result names them.
   j["simulation"] = {{"time_step_s", setup.sim.time_step},
                      {"solver", setup.sim.direct_solver ? "direct" : "quickstep"},

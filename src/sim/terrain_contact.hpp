@@ -3,7 +3,7 @@
 //
 // ODE's friction is a pyramid whose two edges follow dContactFDir1 and the
 // direction perpendicular to it; with the default dPlaneSpace directions a
-// foot pushed diagonally can hold up to √2·μ·N (NOTES-ODE.md). To make the
+// foot pushed diagonally can hold up to √2·μ·N. To make the
 // friction isotropic, fdir1 is aligned, per contact, with
 //  1. the tangential slip velocity of the body at the contact point, when it
 //     slides (then the friction opposes the motion with exactly μ·N). When it

@@ -22,6 +22,7 @@
 #include "foothold/grid/map_io.hpp"
 #include "foothold/robot/hexapod_yaml.hpp"
 #include "foothold/sim/simulation_yaml.hpp"
+#include "foothold/terrain/terrain_family.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 #include "foothold/terrain/terrain_kind.hpp"
 #include "foothold/viewer/live_recording.hpp"
@@ -33,6 +34,7 @@ namespace {
 struct WalkOptions {
   std::string terrain_file;
   std::string kind;
+  std::string family;
   std::uint64_t terrain_seed = 1;
   std::uint64_t seed = 0;
   std::string planner = "nominal";
@@ -48,6 +50,7 @@ struct WalkOptions {
   std::string screenshot;
   int after_frames = 30;
   CLI::Option* seed_option = nullptr;
+  CLI::Option* path_option = nullptr;
 };
 
 // --view: the walk runs in a worker thread, paced to real time while the
@@ -101,6 +104,12 @@ void runWalkCommand(const WalkOptions& o) {
   }
   if (!o.terrain_file.empty()) {
     setup.terrain = loadHeightGrid(o.terrain_file);
+  } else if (!o.family.empty()) {
+    // A scene of the terrain-family benchmark: its start and path unless given.
+    FamilyScene scene = generateFamilyScene(parseTerrainFamily(o.family), o.terrain_seed);
+    setup.terrain = std::move(scene.heights);
+    if (!setup.start) setup.start = scene.start;
+    if (o.path_option->count() == 0) setup.path = parseWalkPath(scene.path);
   } else {
     TerrainRequest request;
     request.kind = parseTerrainKind(o.kind);
@@ -122,11 +131,18 @@ void runWalkCommand(const WalkOptions& o) {
   writeWalkResults(r, setup, dir);
   const std::string end =
       r.completed ? "completed" : (r.timed_out ? "timed out" : std::string(toString(r.status)));
+  const std::string cause =
+      r.fell
+          ? fmt::format(" ({}{}{}: {})", toString(r.fall_cause.kind),
+                        r.fall_cause.leg >= 0 ? ", leg " : "",
+                        r.fall_cause.leg >= 0 ? legName(r.fall_cause.leg) : "", r.fall_cause.detail)
+          : std::string();
   std::cout << fmt::format(
-      "walk ({}, seed {}): {} after {:.2f} s; distance {:.3f} m, heading error {:.1f} deg, "
+      "walk ({}, seed {}): {}{} after {:.2f} s; distance {:.3f} m, heading error {:.1f} deg, "
       "max orientation error {:.1f} deg, mean slip {:.4f} over {} stances, {} steps not "
       "achievable; {:.1f}x real time -> {}\n",
-      r.planner, r.seed, end, r.sim_time, r.distance, r.heading_error * 180.0 / std::numbers::pi,
+      r.planner, r.seed, end, cause, r.sim_time, r.distance,
+      r.heading_error * 180.0 / std::numbers::pi,
       r.max_orientation_error * 180.0 / std::numbers::pi, r.mean_slip, r.slip_samples,
       r.steps_not_achievable, r.wall_time > 0.0 ? r.sim_time / r.wall_time : 0.0, o.out);
 }
@@ -145,10 +161,19 @@ void addWalkCommand(CLI::App& app) {
                                   "Terrain height map (.csv or .png with its YAML sidecar).");
   auto* kind = sub->add_option("--kind", options->kind,
                                "Generate the terrain instead: " + terrainKindNames());
+  auto* family =
+      sub->add_option("--family", options->family,
+                      "Walk a scene of a terrain family instead (" + terrainFamilyNames() +
+                          "), with the scene's start and path unless --start or --path is given; "
+                          "--terrain-seed is the scene seed (docs/gauntlet.md).");
   terrain->excludes(kind);
+  terrain->excludes(family);
   kind->excludes(terrain);
+  kind->excludes(family);
+  family->excludes(terrain);
+  family->excludes(kind);
   sub->add_option("--terrain-seed", options->terrain_seed,
-                  "Seed of a generated rough or rocky terrain (default 1).");
+                  "Seed of a generated rough or rocky terrain or of a family scene (default 1).");
   options->seed_option = sub->add_option(
       "--seed", options->seed,
       "Seed of the run: noise and solver randomness; the same seed repeats a run bit for bit "
@@ -156,9 +181,10 @@ void addWalkCommand(CLI::App& app) {
   sub->add_option(
       "--planner", options->planner,
       "nominal, random, heuristic, or a decision-surface .json file (default nominal).");
-  sub->add_option("--path", options->path,
-                  "Segments separated by ';': forward|back|left|right D [m], turn A [deg, + = "
-                  "left] (default \"forward 0.5\").");
+  options->path_option =
+      sub->add_option("--path", options->path,
+                      "Segments separated by ';': forward|back|left|right D [m], turn A [deg, + = "
+                      "left] (default \"forward 0.5\").");
   sub->add_option("--map-source", options->map_source,
                   "truth (the terrain itself) or sensor (the structured-light sensor's CAS "
                   "elevation map) (default truth).");
@@ -184,8 +210,8 @@ void addWalkCommand(CLI::App& app) {
                   "With --screenshot: frames to draw first (default 30).")
       ->check(CLI::PositiveNumber);
   sub->callback([options] {
-    if (options->terrain_file.empty() && options->kind.empty()) {
-      throw InputError("walk: give --terrain FILE or --kind KIND");
+    if (options->terrain_file.empty() && options->kind.empty() && options->family.empty()) {
+      throw InputError("walk: give --terrain FILE, --kind KIND or --family NAME");
     }
     if (!options->screenshot.empty() && !options->view) {
       throw InputError("walk: --screenshot needs --view");

@@ -33,6 +33,10 @@ struct FootholdRequest {
   /// at the end of the coming stance: a foothold must be reachable at both.
   Eigen::Isometry3d trunk_at_touchdown = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d trunk_at_lift_off = Eigen::Isometry3d::Identity();
+  /// Lowest acceptable foothold height [m]: a foothold below it would take the
+  /// mean foothold height so low that the body height rule could not keep the
+  /// trunk clear of the terrain under it (−infinity: no bound).
+  double lowest_height = -std::numeric_limits<double>::infinity();
 };
 
 /// A provider's answer.
@@ -62,7 +66,8 @@ class FootholdProvider {
 };
 
 /// True when the foot can stand on `foothold` (a terrain point, world) at
-/// both trunk poses of `request` (isFootholdReachable).
+/// both trunk poses of `request` (isFootholdReachable), and the foothold is
+/// not below the request's lowest_height.
 [[nodiscard]] bool isFootholdReachableForRequest(const HexapodModel& model,
                                                  const FootholdRequest& request,
                                                  const Eigen::Vector3d& foothold);

@@ -84,6 +84,14 @@ struct GaitParams {
   /// only: on the rocky scene the trunk then came down on stones its feet had
   /// walked around) [m], [0, 0.1]; 0 = off.
   double trunk_terrain_clearance = 0.03;
+  /// When > 0, a swing foot may not choose a foothold so low that the mean of
+  /// the six footholds would leave the trunk, at the model's largest
+  /// clearance, less than this far above the highest mapped terrain under it
+  /// (in a gap between stones the feet could reach, but the trunk would come
+  /// down on the stones) [m], [0, 0.1]; 0 = off. The bound acts through the
+  /// planner's reachability test, so every planner honours it; a nominal
+  /// foothold below it makes the step "not achievable".
+  double trunk_support_clearance = 0.015;
   /// Largest speed of the commanded trunk height [m/s], (0, 1].
   double height_rate = 0.05;
   /// Step of the trunk-height search when no foothold is acceptable [m], (0, 0.05].

@@ -1,5 +1,5 @@
 // The walking controller: tripod gait, swing and stance trajectories, body
-// height and IMU levelling, and the foothold search of PAPER.md §IV-B.
+// height and IMU levelling, and the foothold search of Belter et al. 2010, §IV-B.
 //
 // It reads RobotSensors and writes RobotCommand (robot_io.hpp), so the same
 // code drives the simulator and a real robot. The gait is data: half-cycles
@@ -94,6 +94,9 @@ class WalkingController {
   /// Takes the robot's present state as the start: every leg in stance where
   /// it is, commanded trunk pose = the estimate. Must be called once before update().
   void start(const RobotSensors& sensors);
+  /// start(sensors) with the trunk clearance the start posture chose [m]
+  /// (InputError outside the model's range).
+  void start(const RobotSensors& sensors, double trunk_height);
   /// One control step: reads `sensors`, returns the joint targets. Events of
   /// this step are in events() until the next call.
   const RobotCommand& update(const RobotSensors& sensors);
@@ -116,6 +119,13 @@ class WalkingController {
   /// clamped (typically the swing apex close to the trunk: the foot lifts
   /// as high as the joint limits allow).
   [[nodiscard]] std::int64_t clampedSwingTargets() const noexcept { return clamped_swing_targets_; }
+  /// Legs whose stance target was out of reach and clamped in the last
+  /// control step (bit l = leg l).
+  [[nodiscard]] std::uint8_t clampedStanceLegs() const noexcept { return clamped_stance_legs_; }
+  /// Where the leg's foot centre is meant to be when it stands: the foothold
+  /// it was sent to (or stood on at the start) raised by the foot radius,
+  /// world frame [m]. A stance foot far below it has dropped off its foothold.
+  [[nodiscard]] const Eigen::Vector3d& plannedFootCentre(int leg) const;
   /// Half-cycles completed / planned (plan steps + 2).
   [[nodiscard]] int halfCyclesDone() const noexcept { return half_cycle_; }
   [[nodiscard]] int halfCycleCount() const noexcept { return static_cast<int>(cycles_.size()); }
@@ -205,7 +215,8 @@ class WalkingController {
   int steps_not_achievable_ = 0;
   std::int64_t unreachable_targets_ = 0;
   std::int64_t clamped_swing_targets_ = 0;
-  bool stance_clamped_ = false;  // a stance target was clamped in the last step
+  bool stance_clamped_ = false;           // a stance target was clamped in the last step
+  std::uint8_t clamped_stance_legs_ = 0;  // which ones (bit per leg)
   // Highest mapped terrain under the trunk on this half-cycle's path [m].
   double terrain_under_trunk_ = -std::numeric_limits<double>::infinity();
 };

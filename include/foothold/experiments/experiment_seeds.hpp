@@ -22,6 +22,8 @@ enum class SeedStream : std::uint64_t {
   kEvaluationTerrain = 4,  ///< the rough terrain of evaluation run r (Fig. 7)
   kEvaluationRun = 5,      ///< the walk of evaluation run r
   kScenarioRun = 6,        ///< the walks of the rocky scenario (Figs. 8–10)
+  kGauntletTerrain = 7,    ///< scene i of every family of the terrain-family benchmark
+  kGauntletRun = 8,        ///< walk i of the terrain-family benchmark (every planner)
 };
 
 /// SplitMix64's finaliser: a bijection of 64-bit words with good avalanche.

@@ -7,15 +7,16 @@
 // start pose, walks the path with the chosen planner reading either the true
 // terrain or the elevation map the structured-light sensor builds on the
 // way, and measures per stance phase of each foot the slippage r = d / |f|
-// (DESIGN.md "Slippage": d the distance between the foot's contact position
+// (docs/design.md "Slippage": d the distance between the foot's contact position
 // at the start and at the end of the stance, |f| the length of the intended
 // foot motion relative to the trunk), the terrain coefficients of the cell
 // it landed on, falls, the trunk pose over time, the orientation error
 // √(roll² + pitch²), the heading error at the end, the distance travelled
 // and the steps that were not achievable.
 //
-// A fall, leaving the terrain and a time-out are results; bad input throws
-// InputError and a diverging simulation SimulationError (no result).
+// A fall (with its cause), leaving the terrain and a time-out are results;
+// bad input throws InputError, a start area where no standing pose exists
+// StartPoseError, and a diverging simulation SimulationError (no result).
 #pragma once
 
 #include <Eigen/Core>
@@ -31,7 +32,9 @@
 #include <vector>
 
 #include "foothold/control/gait_params.hpp"
+#include "foothold/control/standing_pose.hpp"
 #include "foothold/control/walk_path.hpp"
+#include "foothold/experiments/fall_cause.hpp"
 #include "foothold/experiments/walk_recording.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
 #include "foothold/grid/grid.hpp"
@@ -87,6 +90,10 @@ struct WalkSetup {
   ElevationMapParams map;  ///< kSensor: resolution and noise are set from the terrain and sensor
   /// Start (x, y, yaw) [m, m, rad]; unset = defaultStart(terrain, model).
   std::optional<Eigen::Vector3d> start;
+  /// Where around the start the start posture may stand. The start posture
+  /// chooses its footholds with the run's planner over the true terrain (the
+  /// robot is put down by hand: its sensor has not yet seen under it).
+  StartAreaParams start_area;
   /// Seed of the run; unset = drawn from std::random_device and the clock
   /// (non-deterministic, as in the paper) and reported in the result.
   std::optional<std::uint64_t> seed;
@@ -159,6 +166,7 @@ struct WalkResult {
   bool timed_out = false;  ///< the walk exceeded the controller's duration bound
   bool fell = false;
   double fall_time = std::numeric_limits<double>::quiet_NaN();  ///< [s]
+  FallCause fall_cause;  ///< why it fell (kNone without a fall; fall_cause.hpp)
   /// Horizontal path length of the trunk, sampled every 0.2 s (finer
   /// sampling would add the gait's sway and vibration) [m].
   double distance = 0.0;
@@ -176,8 +184,11 @@ struct WalkResult {
   double sim_time = 0.0;                   ///< simulated [s]
   double wall_time = 0.0;                  ///< [s]
   Eigen::Vector3d start = Eigen::Vector3d::Zero();  ///< x, y, yaw used
-  std::string planner;                              ///< planner name
-  std::vector<StanceRecord> stances;                ///< completed stances, in order of lift-off
+  /// Where the start posture put the trunk (x, y, yaw), within the start area.
+  Eigen::Vector3d stood = Eigen::Vector3d::Zero();
+  double start_trunk_height = 0.0;    ///< the start posture's trunk clearance [m]
+  std::string planner;                ///< planner name
+  std::vector<StanceRecord> stances;  ///< completed stances, in order of lift-off
   std::vector<TrajectorySample> trajectory;
   /// The viewer's recording when WalkSetup::record_scene was on.
   std::optional<WalkRecording> recording;

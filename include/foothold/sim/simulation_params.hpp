@@ -1,6 +1,6 @@
 // Parameters of the physics simulation of a hexapod on a terrain.
 //
-// One struct with documented defaults (DESIGN.md §4 "Simulator",
+// One struct with documented defaults (docs/design.md "Simulator",
 // docs/simulator.md). The robot itself — masses, lengths, servo gains and
 // torque limits, foot friction, the servo dead band and reference noise, the
 // IMU noise — comes from the HexapodModel; these are the engine's settings

@@ -1,0 +1,175 @@
+// The terrain-family benchmark: aggregation by rule, independence of the job
+// count, and `foothold gauntlet` end to end on a tiny plan.
+#include "foothold/experiments/gauntlet.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "experiments/experiments_test_support.hpp"
+#include "foothold/core/error.hpp"
+
+namespace foothold {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_support::readFile;
+using testing_support::runCli;
+using testing_support::ScratchDirectory;
+
+GauntletWalk walkOf(const char* planner, double slip, bool fell = false,
+                    FallCauseKind cause = FallCauseKind::kNone) {
+  GauntletWalk w;
+  w.family = TerrainFamily::kPits;
+  w.planner = planner;
+  w.mean_slip = slip;
+  w.fell = fell;
+  w.completed = !fell;
+  w.fall_cause.kind = cause;
+  w.heading_error = 0.1;
+  w.steps_not_achievable = 1;
+  return w;
+}
+
+TEST(GauntletCellTest, AggregatesByTheDocumentedRules) {
+  std::vector<GauntletWalk> walks{walkOf("heuristic", 0.1), walkOf("heuristic", 0.3),
+                                  walkOf("heuristic", 0.2, true, FallCauseKind::kFootInGap),
+                                  walkOf("nominal", 0.9)};
+  GauntletWalk start = walkOf("heuristic", std::nan(""));
+  start.start_failed = true;
+  walks.push_back(start);
+  GauntletWalk diverged = walkOf("heuristic", std::nan(""));
+  diverged.diverged = true;
+  walks.push_back(diverged);
+  const GauntletCell c = summariseGauntletCell(TerrainFamily::kPits, "heuristic", walks);
+  EXPECT_EQ(c.runs, 5);
+  EXPECT_EQ(c.falls, 1);
+  EXPECT_EQ(c.start_failures, 1);
+  EXPECT_EQ(c.diverged, 1);
+  EXPECT_EQ(c.falls_by_cause[0], 1);  // foot_in_gap first in kFallCauses
+  EXPECT_NEAR(c.mean_slip, 0.2, 1e-12);
+  EXPECT_NEAR(c.std_slip, 0.1, 1e-12);
+  // Only the walks that did not fall have a heading error.
+  EXPECT_NEAR(c.mean_abs_heading_error_deg, 0.1 * 180.0 / M_PI, 1e-9);
+  EXPECT_EQ(c.steps_not_achievable, 3);
+}
+
+TEST(GauntletOptionsTest, RefusesAnEmptyOrRepeatedPlan) {
+  GauntletOptions o;
+  EXPECT_THROW(o.validate(), InputError);  // no planner
+  o.planners.push_back({"nominal", parsePlannerSpec("nominal")});
+  o.validate();
+  o.walks = 0;
+  EXPECT_THROW(o.validate(), InputError);
+  o.walks = 1;
+  o.families = {TerrainFamily::kPits, TerrainFamily::kPits};
+  EXPECT_THROW(o.validate(), InputError);
+  o.families = {TerrainFamily::kPits};
+  o.planners.push_back({"nominal", parsePlannerSpec("nominal")});
+  EXPECT_THROW(o.validate(), InputError);
+  o.planners.pop_back();
+  PlannerSpec learned;
+  learned.kind = PlannerSpec::Kind::kLearned;
+  o.planners.push_back({"learned", learned});
+  EXPECT_THROW(o.validate(), InputError);  // no surface
+}
+
+TEST(GauntletRunTest, ResultsDoNotDependOnTheJobCount) {
+  GauntletOptions o;
+  o.families = {TerrainFamily::kBlocks, TerrainFamily::kStairs};
+  o.planners = {{"nominal", parsePlannerSpec("nominal")},
+                {"heuristic", parsePlannerSpec("heuristic")}};
+  o.walks = 1;
+  o.seed = 3;
+  o.jobs = 1;
+  const GauntletResult one = runGauntlet(o);
+  o.jobs = 2;
+  const GauntletResult two = runGauntlet(o);
+  ASSERT_EQ(one.runs.size(), 4u);
+  ASSERT_EQ(two.runs.size(), 4u);
+  for (std::size_t k = 0; k < one.runs.size(); ++k) {
+    EXPECT_EQ(one.runs[k].planner, two.runs[k].planner);
+    EXPECT_EQ(one.runs[k].scene_seed, two.runs[k].scene_seed);
+    EXPECT_EQ(one.runs[k].fell, two.runs[k].fell);
+    EXPECT_EQ(one.runs[k].start_failed, two.runs[k].start_failed);
+    if (std::isfinite(one.runs[k].mean_slip)) {
+      EXPECT_EQ(one.runs[k].mean_slip, two.runs[k].mean_slip);  // bit for bit
+    }
+  }
+  // Every planner walks the same scenes.
+  EXPECT_EQ(one.runs[0].scene_seed, one.runs[1].scene_seed);
+  EXPECT_EQ(one.runs[0].walk_seed, one.runs[1].walk_seed);
+}
+
+class GauntletCommand : public ScratchDirectory {};
+
+TEST_F(GauntletCommand, WritesEveryFileAndColumnOfATinyPlan) {
+  const fs::path out = dir_ / "g";
+  const auto r = runCli(
+      "gauntlet --walks 1 --families pits,stairs --planners nominal,heuristic "
+      "--jobs 2 --seed 2 --out " +
+      out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("gauntlet: 4 walks"), std::string::npos) << r.output;
+
+  std::istringstream csv(readFile(out / "gauntlet.csv"));
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "family,planner,runs,falls,mean_slip,std_slip,mean_abs_heading_error_deg,"
+            "steps_not_achievable,start_failures,falls_foot_in_gap,falls_leg_out_of_reach,"
+            "falls_tip_over,falls_trunk_contact,diverged");
+  std::vector<std::string> rows;
+  while (std::getline(csv, line))
+    rows.push_back(line);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].rfind("pits,nominal,1,", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[1].rfind("pits,heuristic,1,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[2].rfind("stairs,nominal,1,", 0), 0u) << rows[2];
+  EXPECT_EQ(rows[3].rfind("stairs,heuristic,1,", 0), 0u) << rows[3];
+  for (const std::string& row : rows)
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), 13) << row;
+
+  std::istringstream walks(readFile(out / "walks.csv"));
+  std::getline(walks, header);
+  EXPECT_EQ(header.rfind("family,planner,walk,scene_seed,walk_seed,outcome,fall_cause", 0), 0u);
+  int walk_rows = 0;
+  while (std::getline(walks, line))
+    ++walk_rows;
+  EXPECT_EQ(walk_rows, 4);
+
+  const nlohmann::json j = nlohmann::json::parse(readFile(out / "gauntlet.json"));
+  EXPECT_EQ(j["protocol"]["walks"], 1);
+  EXPECT_EQ(j["cells"].size(), 4u);
+  EXPECT_EQ(j["walks"].size(), 4u);
+
+  const std::string report = readFile(out / "report.md");
+  EXPECT_NE(report.find("| pits | heuristic | 1 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("### stairs"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "terrains" / "pits.csv"));
+  // The figures, where matplotlib is there (scripts/install-deps installs it).
+  if (r.output.find("no figures") == std::string::npos) {
+    EXPECT_GT(fs::file_size(out / "gauntlet.png"), 1000u);
+    EXPECT_GT(fs::file_size(out / "terrain-pits.png"), 1000u);
+    EXPECT_NE(report.find("![mean slip and falls per family](gauntlet.png)"), std::string::npos);
+  }
+}
+
+TEST_F(GauntletCommand, BadInputExitsTwo) {
+  const std::string out = " --out " + (dir_ / "bad").string();
+  for (const std::string args :
+       {"gauntlet --walks 0 --planners nominal", "gauntlet --families nope --planners nominal",
+        "gauntlet --planners nominal,sideways", "gauntlet --planners nominal,,random",
+        "gauntlet --planners learned --surface /nonexistent.json",
+        "gauntlet --planners nominal --map-source dreams"}) {
+    const auto r = runCli(args + out);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("error"), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "bad" / "gauntlet.csv")) << args;
+  }
+}
+
+}  // namespace
+}  // namespace foothold
