@@ -13,6 +13,31 @@ bool isFootholdReachableForRequest(const HexapodModel& model, const FootholdRequ
          isFootholdReachable(model, request.leg, request.trunk_at_lift_off, foothold);
 }
 
+bool hasFootSupport(const HeightGrid& map, const Eigen::Vector3d& foothold, double radius,
+                    double drop) noexcept {
+  if (!(radius > 0.0)) return true;
+  const GridGeometry& g = map.geometry();
+  const auto centre = cellContaining(g, foothold.head<2>());
+  if (!centre) return true;
+  const int reach = static_cast<int>(std::floor(radius / g.resolution + 1e-9));
+  const double r2 = radius * radius + 1e-12;
+  const double lowest = foothold.z() - drop;
+  const double highest = foothold.z() + drop;
+  for (int di = -reach; di <= reach; ++di) {
+    const int i = centre->row + di;
+    if (i < 0 || i >= g.rows) continue;
+    for (int dj = -reach; dj <= reach; ++dj) {
+      const int j = centre->col + dj;
+      if (j < 0 || j >= g.cols) continue;
+      const double dx = dj * g.resolution, dy = di * g.resolution;
+      if (dx * dx + dy * dy > r2) continue;
+      const double z = map(i, j);
+      if (z < lowest || z > highest) return false;  // NaN (unknown) compares false
+    }
+  }
+  return true;
+}
+
 GridNominalProvider::GridNominalProvider(const HexapodModel& model, const HeightGrid& map)
     : model_(&model), map_(&map) {}
 

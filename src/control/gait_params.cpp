@@ -61,6 +61,8 @@ void GaitParams::validate() const {
   requireRange(swing_margin, 0.0, 0.1, false, "swing_margin");
   requireRange(trunk_terrain_clearance, 0.0, 0.1, false, "trunk_terrain_clearance");
   requireRange(trunk_support_clearance, 0.0, 0.1, false, "trunk_support_clearance");
+  requireRange(foot_support_radius, 0.0, 0.1, false, "foot_support_radius");
+  requireRange(foot_support_drop, 0.0, 1.0, true, "foot_support_drop");
   requireRange(height_rate, 0.0, 1.0, true, "height_rate");
   requireRange(height_search_step, 0.0, 0.05, true, "height_search_step");
   requireRange(levelling_gain, 0.0, 50.0, false, "levelling_gain");
@@ -101,6 +103,8 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
       {"swing_margin", &p.swing_margin, 1.0},
       {"trunk_terrain_clearance", &p.trunk_terrain_clearance, 1.0},
       {"trunk_support_clearance", &p.trunk_support_clearance, 1.0},
+      {"foot_support_radius", &p.foot_support_radius, 1.0},
+      {"foot_support_drop", &p.foot_support_drop, 1.0},
       {"height_rate", &p.height_rate, 1.0},
       {"height_search_step", &p.height_search_step, 1.0},
       {"levelling_gain", &p.levelling_gain, 1.0},
@@ -162,6 +166,14 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
 
 GaitParams loadGaitParams(const std::filesystem::path& path) {
   return parseGaitParams(readTextFile(path, "gait file"), path.filename().string());
+}
+
+std::vector<double> footSupportRadii(double foot_radius, const GaitParams& gait) {
+  std::vector<double> radii{gait.foot_support_radius};
+  if (!(gait.foot_support_radius > 0.0)) return radii;
+  for (double r = gait.foot_support_radius - 0.005; r >= foot_radius + 0.002 - 1e-12; r -= 0.005)
+    radii.push_back(r);
+  return radii;
 }
 
 }  // namespace foothold

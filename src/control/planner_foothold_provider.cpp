@@ -20,8 +20,11 @@ PlannerFootholdProvider::PlannerFootholdProvider(const HexapodModel& model,
 
 ProvidedFoothold PlannerFootholdProvider::choose(const FootholdRequest& request) {
   const HexapodModel& model = *model_;
-  const ReachabilityPredicate reachable = [&model, &request](const Eigen::Vector3d& foothold) {
-    return isFootholdReachableForRequest(model, request, foothold);
+  const HeightGrid& map = *map_;
+  const ReachabilityPredicate reachable = [&model, &request,
+                                           &map](const Eigen::Vector3d& foothold) {
+    return isFootholdReachableForRequest(model, request, foothold) &&
+           hasFootSupport(map, foothold, request.support_radius, request.support_drop);
   };
   const FootholdQuery query{.map = *map_,
                             .nominal_xy = request.nominal_xy,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -83,8 +84,8 @@ struct Attempt {
 };
 
 Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
-                        FootholdProvider& provider, const Eigen::Vector2d& xy, double yaw,
-                        double h) {
+                        FootholdProvider& provider, const Eigen::Vector2d& xy, double yaw, double h,
+                        double support_radius, bool allow_nominal) {
   Attempt a;
   const Eigen::Matrix3d heading = rotationFromRollPitchYaw(0.0, 0.0, yaw);
   std::array<Eigen::Vector2d, kLegCount> nominal_xy{};
@@ -102,6 +103,17 @@ Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
   }
   const double under = highestTerrainUnderTrunk(model, provider, xy, yaw);
   double z = trunkOriginOverFootholds(model, support, h, under, gait.trunk_terrain_clearance);
+  // The body-clearance bound of walking (trunk_support_clearance): the six
+  // footholds' mean must leave the trunk clear of the terrain under it.
+  const double support_min =
+      gait.trunk_support_clearance > 0.0 && std::isfinite(under)
+          ? under + gait.trunk_support_clearance - model.stance().max_trunk_height
+          : -std::numeric_limits<double>::infinity();
+  std::array<double, kLegCount> expected{};
+  for (int l = 0; l < kLegCount; ++l) {
+    expected[static_cast<std::size_t>(l)] =
+        provider.terrainHeight(nominal_xy[static_cast<std::size_t>(l)]);
+  }
   auto poseAt = [&](double origin_z) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = heading;
@@ -110,7 +122,14 @@ Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
   };
   for (int round = 0; round < kHeightRounds; ++round) {
     FootholdRequest request;
-    request.touchdown_direction = -Eigen::Vector3d::UnitZ();
+    // Each foot is assessed as if it came down as in walking: along the
+    // gait's touch-down direction, heading forward (a learned surface knows
+    // the coefficients of that direction only).
+    const double angle = gait.touchdown_angle;
+    request.touchdown_direction = Eigen::Vector3d(
+        std::cos(angle) * std::cos(yaw), std::cos(angle) * std::sin(yaw), -std::sin(angle));
+    request.support_radius = support_radius;
+    request.support_drop = gait.foot_support_drop;
     request.trunk_at_touchdown = poseAt(z);
     request.trunk_at_lift_off = request.trunk_at_touchdown;
     support = 0.0;
@@ -118,11 +137,26 @@ Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
       const auto ls = static_cast<std::size_t>(l);
       request.leg = l;
       request.nominal_xy = nominal_xy[ls];
-      const ProvidedFoothold answer = provider.choose(request);
+      if (std::isfinite(support_min)) {
+        double others = 0.0;
+        for (int k = 0; k < kLegCount; ++k) {
+          if (k == l) continue;
+          const auto ks = static_cast<std::size_t>(k);
+          others += k < l ? a.pose.footholds[ks].z() : expected[ks];
+        }
+        request.lowest_height = kLegCount * support_min - others;
+      }
+      ProvidedFoothold answer = provider.choose(request);
+      a.pose.acceptable[ls] = answer.found;
       if (!answer.found) {
-        a.why = "no acceptable foothold for leg " + std::string(legName(l)) + " around " +
-                formatPoint(nominal_xy[ls]);
-        return a;
+        if (!allow_nominal) {
+          a.why = "no acceptable foothold for leg " + std::string(legName(l)) + " around " +
+                  formatPoint(nominal_xy[ls]);
+          return a;
+        }
+        // As a step that is not achievable: the nominal foothold.
+        answer.position = Eigen::Vector3d(nominal_xy[ls].x(), nominal_xy[ls].y(),
+                                          provider.terrainHeight(nominal_xy[ls]));
       }
       a.pose.choices[ls] = answer;
       a.pose.footholds[ls] = answer.position;
@@ -205,15 +239,24 @@ StandingPose chooseStandingPose(const HexapodModel& model, const GaitParams& gai
   for (const auto& [distance, p] : ring)
     places.push_back(p);
 
+  // First a pose on six acceptable footholds anywhere in the start area;
+  // then one where a leg without an acceptable foothold takes its nominal
+  // one, as a step that is not achievable does.
   std::string first_reason;
-  for (const Eigen::Vector2d& place : places) {
-    for (double h : clearances) {
-      Attempt a = tryStandingPose(model, gait, provider, place, yaw, h);
-      if (a.ok) {
-        a.pose.trunk_pose.translation().z() += area.drop;
-        return a.pose;
+  const std::vector<double> radii = footSupportRadii(model.leg().foot.radius, gait);
+  for (bool allow_nominal : {false, true}) {
+    for (double radius : radii) {
+      for (const Eigen::Vector2d& place : places) {
+        for (double h : clearances) {
+          Attempt a = tryStandingPose(model, gait, provider, place, yaw, h, radius, allow_nominal);
+          if (a.ok) {
+            a.pose.trunk_pose.translation().z() += area.drop;
+            return a.pose;
+          }
+          if (allow_nominal && first_reason.empty()) first_reason = a.why;
+        }
       }
-      if (first_reason.empty()) first_reason = a.why;
+      if (allow_nominal) break;  // the nominal fallback needs no support test
     }
   }
   throw StartPoseError(

@@ -411,32 +411,40 @@ void WalkingController::chooseFootholds(const std::array<int, 3>& group) {
   const double step = gait_.height_search_step;
   const int max_k =
       static_cast<int>(std::ceil((stance.max_trunk_height - stance.min_trunk_height) / step)) + 1;
-  for (int k = 0; k <= max_k; ++k) {
-    for (int sign : {+1, -1}) {
-      if (k == 0 && sign < 0) continue;
-      const double h = trunk_height_ + sign * k * step;
-      if (h < stance.min_trunk_height - 1e-12 || h > stance.max_trunk_height + 1e-12) continue;
-      std::array<ProvidedFoothold, 3> answers{};
-      bool all = true;
-      for (std::size_t i = 0; i < 3; ++i) {
-        FootholdRequest request = requestFor(group[i], h);
-        request.lowest_height = lowestFor(i, answers);
-        answers[i] = provider_->choose(request);
-        all = all && answers[i].found;
-      }
-      if (!have_first) {
-        first = answers;
-        have_first = true;
-      }
-      if (all) {
-        trunk_height_ = h;
+  // The support disc shrinks towards the foot's own size when no foothold
+  // with the full one exists (small stones), before the step counts as not
+  // achievable.
+  for (double radius : footSupportRadii(model_->leg().foot.radius, gait_)) {
+    have_first = false;
+    for (int k = 0; k <= max_k; ++k) {
+      for (int sign : {+1, -1}) {
+        if (k == 0 && sign < 0) continue;
+        const double h = trunk_height_ + sign * k * step;
+        if (h < stance.min_trunk_height - 1e-12 || h > stance.max_trunk_height + 1e-12) continue;
+        std::array<ProvidedFoothold, 3> answers{};
+        bool all = true;
         for (std::size_t i = 0; i < 3; ++i) {
-          Leg& leg = legs_[static_cast<std::size_t>(group[i])];
-          leg.choice = answers[i];
-          leg.achievable = true;
-          leg.searched = true;
+          FootholdRequest request = requestFor(group[i], h);
+          request.lowest_height = lowestFor(i, answers);
+          request.support_radius = radius;
+          request.support_drop = gait_.foot_support_drop;
+          answers[i] = provider_->choose(request);
+          all = all && answers[i].found;
         }
-        return;
+        if (!have_first) {
+          first = answers;
+          have_first = true;
+        }
+        if (all) {
+          trunk_height_ = h;
+          for (std::size_t i = 0; i < 3; ++i) {
+            Leg& leg = legs_[static_cast<std::size_t>(group[i])];
+            leg.choice = answers[i];
+            leg.achievable = true;
+            leg.searched = true;
+          }
+          return;
+        }
       }
     }
   }

@@ -37,6 +37,12 @@ struct FootholdRequest {
   /// mean foothold height so low that the body height rule could not keep the
   /// trunk clear of the terrain under it (−infinity: no bound).
   double lowest_height = -std::numeric_limits<double>::infinity();
+  /// The support a foot needs: no known map cell within support_radius [m]
+  /// of the foothold may lie more than support_drop [m] below or above it
+  /// (the foot would slide off an edge with the few millimetres every stance
+  /// slips, or stand wedged at the foot of a wall). 0 = no support test.
+  double support_radius = 0.0;
+  double support_drop = std::numeric_limits<double>::infinity();
 };
 
 /// A provider's answer.
@@ -71,6 +77,11 @@ class FootholdProvider {
 [[nodiscard]] bool isFootholdReachableForRequest(const HexapodModel& model,
                                                  const FootholdRequest& request,
                                                  const Eigen::Vector3d& foothold);
+
+/// True when no known cell of `map` within `radius` [m] of the foothold's
+/// (x, y) lies more than `drop` [m] below or above its height (radius ≤ 0: true).
+[[nodiscard]] bool hasFootSupport(const HeightGrid& map, const Eigen::Vector3d& foothold,
+                                  double radius, double drop) noexcept;
 
 /// The nominal foothold on a height grid: the cell containing the nominal
 /// point, accepted when its height is known and it is reachable. Holds

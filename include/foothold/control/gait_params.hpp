@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace foothold {
 
@@ -92,6 +93,17 @@ struct GaitParams {
   /// planner's reachability test, so every planner honours it; a nominal
   /// foothold below it makes the step "not achievable".
   double trunk_support_clearance = 0.015;
+  /// The support a chosen foothold must have: no mapped cell within
+  /// foot_support_radius of it higher or lower than it by more than
+  /// foot_support_drop. A foot slips a few millimetres in every stance; at a
+  /// stone's edge that takes it over the edge, at the foot of a wall it
+  /// wedges. The default radius is the foot's (8 mm) plus 14 mm; when no
+  /// foothold has that much support the search tries smaller discs
+  /// (footSupportRadii) before the step counts as not achievable. The test
+  /// acts through the planner's reachability test, so every planner honours
+  /// it [m], radius [0, 0.1] (0 = off), drop (0, 1].
+  double foot_support_radius = 0.022;
+  double foot_support_drop = 0.015;
   /// Largest speed of the commanded trunk height [m/s], (0, 1].
   double height_rate = 0.05;
   /// Step of the trunk-height search when no foothold is acceptable [m], (0, 0.05].
@@ -106,6 +118,11 @@ struct GaitParams {
   /// Throws InputError naming the first field out of range (YAML key names).
   void validate() const;
 };
+
+/// The support radii a foothold search tries, largest first: the gait's
+/// foot_support_radius, then 5 mm less each time while it stays 2 mm wider
+/// than the foot ({0} when the support test is off).
+[[nodiscard]] std::vector<double> footSupportRadii(double foot_radius, const GaitParams& gait);
 
 /// Parses gait YAML text (keys as in configs/gait.yaml; every key optional,
 /// missing ones keep their defaults); `source` prefixes error messages.

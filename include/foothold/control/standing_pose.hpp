@@ -12,7 +12,10 @@
 // footholds, and the underside clear of the terrain under the trunk. When
 // no pose exists at the requested place it tries trunk clearances within
 // the robot's range and places within a small start area, nearest first;
-// only when none stands does it fail, saying why.
+// when no place has six acceptable footholds, a leg without one stands on
+// its nominal foothold (as a step that is not achievable does). Only when
+// no pose stands at all — a foot cannot reach the ground, or the trunk
+// would touch it — does it fail, saying why.
 //
 // The joint angles come from the inverse kinematics. `drop` lifts the whole
 // robot so that it starts just above the ground and settles onto it.
@@ -42,6 +45,9 @@ struct StandingPose {
   double trunk_height = 0.0;
   /// The provider's answers for the six legs (chooseStandingPose only).
   std::array<ProvidedFoothold, kLegCount> choices{};
+  /// Per leg: the provider found an acceptable foothold (chooseStandingPose;
+  /// false: the leg stands on its nominal foothold).
+  std::array<bool, kLegCount> acceptable{};
 };
 
 /// No standing pose exists in the start area; the message says why.
