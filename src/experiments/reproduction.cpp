@@ -210,7 +210,8 @@ const LearnedSurface* bestSurface(const std::vector<LearnedSurface>& surfaces,
 // ---- The report -----------------------------------------------------------
 
 struct Stages {
-  double collection = 0.0, evaluation = 0.0, sensor = 0.0, figures = 0.0, rocky = 0.0;
+  double collection = 0.0, evaluation = 0.0, sensor = 0.0, figures = 0.0, rocky = 0.0,
+         gauntlet = 0.0;
 };
 
 std::string markdownEscape(std::string text) {
@@ -268,6 +269,7 @@ ReproductionPlan reproductionPlan(bool quick, std::uint64_t seed) {
   plan.evaluation.distance = quick ? 0.5 : 1.0;
   plan.rocky.terrain_seed = seed;
   plan.rocky.seed = seed;
+  plan.gauntlet_walks = gauntletWalks(quick);
   return plan;
 }
 
@@ -406,6 +408,43 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
   } else {
     result.problems.push_back(
         "no learned surface could be fitted: no Fig. 6 and no rocky scenario");
+  }
+
+  // ---- The terrain-family benchmark (not in the paper), with the best surface ----
+  std::optional<GauntletResult> gauntlet;
+  if (plan.gauntlet_walks > 0) {
+    say(options.log,
+        fmt::format("== the terrain-family benchmark, {} walks per family and planner ==",
+                    plan.gauntlet_walks));
+    const auto t = Clock::now();
+    GauntletOptions g;
+    g.walks = plan.gauntlet_walks;
+    g.families = plan.gauntlet_families;
+    g.seed = plan.evaluation.seed;
+    g.jobs = options.jobs;
+    for (const char* name : {"nominal", "random", "heuristic"})
+      g.planners.push_back({name, parsePlannerSpec(name)});
+    if (best != nullptr) {
+      PlannerSpec learned;
+      learned.kind = PlannerSpec::Kind::kLearned;
+      learned.surface = best->surface;
+      learned.selector = plan.evaluation.selector;
+      g.planners.push_back({"learned", learned});
+    }
+    ProgressLine line(options.progress, "gauntlet");
+    g.progress = [&line](std::size_t done, std::size_t total) {
+      line.update(done, total, 0, "walks");
+    };
+    g.stop_requested = [&options] { return options.stop != nullptr && options.stop->load(); };
+    gauntlet = runGauntlet(g);
+    line.finish();
+    createDirectory(out / "gauntlet");
+    writeGauntlet(*gauntlet, out / "gauntlet");
+    stages.gauntlet = secondsSince(t);
+    const auto tf = Clock::now();
+    for (std::string& p : writeGauntletReport(*gauntlet, out / "gauntlet", plots.tool))
+      result.problems.push_back(std::move(p));
+    stages.figures += secondsSince(tf);
   }
 
   // ---- Findings ----
@@ -579,11 +618,10 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
   j["seed"] = plan.evaluation.seed;
   j["jobs"] = resolveJobs(options.jobs);
   j["wall_time_s"] = result.wall_time;
-  j["stage_wall_time_s"] = {{"collection", stages.collection},
-                            {"learning_and_fig7", stages.evaluation},
-                            {"fig7_sensor", stages.sensor},
-                            {"rocky", stages.rocky},
-                            {"figures", stages.figures}};
+  j["stage_wall_time_s"] = {
+      {"collection", stages.collection}, {"learning_and_fig7", stages.evaluation},
+      {"fig7_sensor", stages.sensor},    {"rocky", stages.rocky},
+      {"gauntlet", stages.gauntlet},     {"figures", stages.figures}};
   nlohmann::json fj = nlohmann::json::array();
   for (const Finding& f : findings) {
     fj.push_back({{"id", f.id},
@@ -629,6 +667,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
   j["fig7"] = "fig7.json";
   if (sensor) j["fig7_sensor"] = "fig7-sensor.json";
   if (rocky) j["rocky"] = "rocky/rocky.json";
+  if (gauntlet) j["gauntlet"] = "gauntlet/gauntlet.json";
   if (window.written) {
     j["fig6"] = {{"scores", "fig6-scores.csv"},
                  {"surface", window.surface},
@@ -645,12 +684,13 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
   md << "# foothold: reproduction of Belter, Łabęcki, Skrzypczyński, ICRA 2010\n\n"
      << fmt::format(
             "*{} plan, seed {}, {} worker threads, foothold {}; wall time {} (collection {}, "
-            "learning and Fig. 7 {}, Fig. 7 on the sensor map {}, rocky scenario {}, figures "
-            "{}).*\n\n",
+            "learning and Fig. 7 {}, Fig. 7 on the sensor map {}, rocky scenario {}, "
+            "terrain-family benchmark {}, figures {}).*\n\n",
             plan.quick ? "Quick" : "Full", plan.evaluation.seed, resolveJobs(options.jobs),
             FOOTHOLD_VERSION, formatDuration(result.wall_time), formatDuration(stages.collection),
             formatDuration(stages.evaluation), formatDuration(stages.sensor),
-            formatDuration(stages.rocky), formatDuration(stages.figures))
+            formatDuration(stages.rocky), formatDuration(stages.gauntlet),
+            formatDuration(stages.figures))
      << "Every number below was measured by this run; the verdicts follow fixed rules (listed "
         "with each finding). Nothing is tuned towards the paper.\n\n";
   md << "## Findings\n\n| # | figure | the paper | foothold measured | verdict |\n"
@@ -782,6 +822,19 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
                                : fmt::format("No result: the simulation diverged ({}).\n\n",
                                              markdownEscape(rocky_error)));
   }
+  if (gauntlet) {
+    md << fmt::format(
+              "## The terrain-family benchmark (not in the paper)\n\n{} walks per family and "
+              "planner over seeded scenes of {} terrain families (stepping stones, rubble, "
+              "blocks, pits, slopes, stairs, the paper's rough and rocky grounds and a mix; "
+              "docs/gauntlet.md), every planner on the same scenes with the same noise; the "
+              "learned planner uses {}. Falls are counted by cause; details, pictures of each "
+              "family and every walk in gauntlet/ (report.md, walks.csv).\n\n",
+              gauntlet->walks, gauntlet->families.size(),
+              best != nullptr ? best->variant.name : std::string("no surface (none fitted)"))
+       << image(out, "gauntlet/gauntlet.png", "terrain-family benchmark") << "\n"
+       << gauntletTableMarkdown(*gauntlet) << "\n";
+  }
   md << "## Problems\n\n";
   if (result.problems.empty()) md << "None.\n";
   for (const std::string& p : result.problems)
@@ -789,8 +842,9 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
   md << "\n## Files\n\nsamples-random.csv, samples-primitives.csv (+ .json sidecars): the "
         "samples; surfaces/*.json: the four decision surfaces; fig7.csv, fig7.json (every run), "
         "fig7-sensor.*: Fig. 7; fig6-scores.csv: the Fig. 6 window; rocky/: the two walks "
-        "(trajectory.csv, stances.csv, summary.json), the map and rocky.json; report.json: this "
-        "report as data.\n";
+        "(trajectory.csv, stances.csv, summary.json), the map and rocky.json; gauntlet/: the "
+        "terrain-family benchmark (gauntlet.csv, walks.csv, gauntlet.json, report.md, "
+        "figures); report.json: this report as data.\n";
   result.report = out / "report.md";
   writeFileAtomically(result.report, md.str());
   say(options.log, fmt::format("report: {}", result.report.string()));

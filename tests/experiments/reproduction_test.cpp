@@ -30,6 +30,8 @@ TEST(ReproductionPlan, QuickIsSmallerThanFull) {
   EXPECT_EQ(full.primitives.seed, 3u);
   EXPECT_EQ(quick.evaluation.seed, 3u);
   EXPECT_EQ(full.rocky.path, "forward 0.5; left 0.06; turn 45; forward 0.1");
+  EXPECT_EQ(full.gauntlet_walks, 10);
+  EXPECT_EQ(quick.gauntlet_walks, 3);
 }
 
 TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
@@ -47,6 +49,8 @@ TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
   plan.evaluation.terrain_size = {1.0, 1.0};
   plan.rocky.path = "forward 0.08";
   plan.sensor_evaluation = false;
+  plan.gauntlet_walks = 1;
+  plan.gauntlet_families = {TerrainFamily::kBlocks};
   options.plot_script = dir_ / "no-plots";  // the numbers without figures
   options.jobs = 2;
 
@@ -59,7 +63,8 @@ TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
   for (const char* file :
        {"report.md", "report.json", "fig7.csv", "fig7.json", "samples-random.csv",
         "samples-primitives.csv", "fig6-scores.csv", "rocky/rocky.json",
-        "rocky/nominal/summary.json", "rocky/learned/summary.json", "surfaces/random-K1K2.json"}) {
+        "rocky/nominal/summary.json", "rocky/learned/summary.json", "surfaces/random-K1K2.json",
+        "gauntlet/gauntlet.csv", "gauntlet/walks.csv", "gauntlet/report.md"}) {
     EXPECT_TRUE(fs::exists(options.out / file)) << file;
   }
   const std::string md = readFile(options.out / "report.md");
@@ -73,6 +78,9 @@ TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
     EXPECT_NE(md.find("**" + std::string(toString(f.verdict)) + "**"), std::string::npos);
   }
   EXPECT_NE(md.find("## Findings"), std::string::npos);
+  EXPECT_NE(md.find("## The terrain-family benchmark"), std::string::npos);
+  EXPECT_NE(md.find("| blocks | learned | 1 |"), std::string::npos) << md;
+  EXPECT_EQ(j.at("gauntlet"), "gauntlet/gauntlet.json");
   EXPECT_NE(md.find("not drawn"), std::string::npos);  // figures missing, said so
   EXPECT_EQ(j.at("plan"), "quick");
 }

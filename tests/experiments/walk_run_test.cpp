@@ -17,6 +17,7 @@
 #include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/sim/simulation_yaml.hpp"
+#include "foothold/terrain/terrain_family.hpp"
 
 namespace foothold {
 namespace {
@@ -110,6 +111,8 @@ TEST(WalkRunTest, WritesTheResultFiles) {
   }
   EXPECT_EQ(j["fell"], false);
   EXPECT_TRUE(j["fall_time_s"].is_null());
+  EXPECT_TRUE(j["fall_cause"].is_null());
+  EXPECT_TRUE(j.contains("start_posture"));
   EXPECT_EQ(j["seed"].get<std::uint64_t>(), 1u);
   EXPECT_EQ(j["stances"].get<std::size_t>(), result.stances.size());
   EXPECT_NEAR(j["heading_error_deg"].get<double>(), result.heading_error / kDeg, 1e-9);
@@ -232,6 +235,55 @@ TEST(WalkRunTest, WalkingOffACliffIsAFallNotAnError) {
   EXPECT_FALSE(r.completed);
   EXPECT_TRUE(std::isfinite(r.fall_time));
   EXPECT_NEAR(r.fall_time, r.sim_time, 1e-12);
+  // Every fall has a cause, at the time of the fall.
+  EXPECT_NE(r.fall_cause.kind, FallCauseKind::kNone);
+  EXPECT_FALSE(r.fall_cause.body_part.empty());
+  EXPECT_DOUBLE_EQ(r.fall_cause.time, r.fall_time);
+  EXPECT_FALSE(r.fall_cause.detail.empty());
+}
+
+TEST(WalkRunTest, ATiltedStanceIsATipOverInTheSummary) {
+  // A fall limit of 0.1° makes the gait's own sway a tip-over.
+  WalkSetup setup = setupFor(plane(1.2), "forward 0.3");
+  setup.sim.fall_angle = 0.1 * kDeg;
+  const WalkResult r = runWalk(setup);
+  ASSERT_TRUE(r.fell);
+  EXPECT_EQ(r.status, SimulationStatus::kFellTilt);
+  EXPECT_EQ(r.fall_cause.kind, FallCauseKind::kTipOver);
+  EXPECT_EQ(r.fall_cause.body_part, "trunk");
+  EXPECT_EQ(r.fall_cause.leg, -1);
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "foothold_walk_tip_over";
+  std::filesystem::create_directories(dir);
+  writeWalkResults(r, setup, dir);
+  std::ifstream summary_file(dir / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(summary_file);
+  EXPECT_EQ(j["fall_cause"]["class"], "tip_over");
+  EXPECT_EQ(j["fall_cause"]["body_part"], "trunk");
+  EXPECT_TRUE(j["fall_cause"]["leg"].is_null());
+  EXPECT_NEAR(j["fall_cause"]["time_s"].get<double>(), j["fall_time_s"].get<double>(), 1e-12);
+}
+
+TEST(WalkRunTest, StartsOnSteppingStonesWithItsFeetOnTheStones) {
+  // The start posture chooses its footholds with the run's planner: over
+  // deep stepping stones the heuristic keeps every foot on a stone top.
+  const FamilyScene scene = generateFamilyScene(TerrainFamily::kStonesDeep, 3);
+  WalkSetup setup = setupFor(scene.heights, "forward 0.04");
+  setup.start = scene.start;
+  setup.planner = parsePlannerSpec("heuristic");
+  const WalkResult r = runWalk(setup);
+  double floor = 0.0;  // the gaps' floor, 3 cm or more below every stone top
+  for (double z : scene.heights.values())
+    floor = std::min(floor, z);
+  ASSERT_LT(floor, -0.04);
+  int start_stances = 0;
+  for (const StanceRecord& s : r.stances) {
+    if (s.searched) continue;
+    ++start_stances;
+    EXPECT_GT(s.target.z(), floor + 0.02) << legName(s.leg) << " stands in a gap";
+  }
+  EXPECT_EQ(start_stances, kLegCount);
+  EXPECT_FALSE(r.fell);
 }
 
 TEST(WalkRunTest, LeavingTheTerrainEndsTheWalkWithAClearResult) {

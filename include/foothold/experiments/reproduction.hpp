@@ -3,8 +3,9 @@
 // reproducePaper runs, into one directory: both data collections, the four
 // decision surfaces with Figs. 4 and 5, the Fig. 6 window, the Fig. 7
 // comparison (on the true terrain and again on the structured-light sensor's
-// map), and the rocky scenario of Figs. 8–10 with the best learned surface;
-// then it writes report.md and report.json, which set each of the paper's
+// map), the rocky scenario of Figs. 8–10 with the best learned surface, and
+// the terrain-family benchmark (gauntlet.hpp) with the same surface; then it
+// writes report.md and report.json, which set each of the paper's
 // findings (docs/design.md "The paper's findings") beside foothold's measured
 // numbers and a plain verdict (findings.hpp). Nothing in it is tuned towards
 // the paper: the protocols are fixed by reproductionPlan, and a finding that
@@ -27,6 +28,7 @@
 #include "foothold/experiments/collection_protocol.hpp"
 #include "foothold/experiments/fig7_evaluation.hpp"
 #include "foothold/experiments/findings.hpp"
+#include "foothold/experiments/gauntlet.hpp"
 #include "foothold/experiments/rocky_scenario.hpp"
 
 namespace foothold {
@@ -40,13 +42,20 @@ struct ReproductionPlan {
   EvaluationProtocol evaluation;
   RockyScenarioParams rocky;
   bool sensor_evaluation = true;  ///< also run Fig. 7 on the sensor's map
+  /// Walks per family and planner of the terrain-family benchmark run with
+  /// the best surface (gauntlet.hpp; not in the paper); 0 = not run.
+  int gauntlet_walks = 10;
+  /// Its families (default: all).
+  std::vector<TerrainFamily> gauntlet_families{kAllTerrainFamilies.begin(),
+                                               kAllTerrainFamilies.end()};
 };
 
 /// Full: random 200 walks of 0.5 m, primitives two sweeps of 560 trials,
 /// Fig. 7 over 10 runs of 1 m (the paper: 3 runs; more runs make the
 /// verdicts meaningful). Quick: random 24 walks of 0.4 m, primitives one sweep
 /// over heights 0, 2, 4 cm and yaws 0, 90, 180, 270° (168 trials), Fig. 7
-/// over 3 runs of 0.5 m. Every seed is `seed`.
+/// over 3 runs of 0.5 m; the terrain-family benchmark 10 walks per family and
+/// planner (quick: 3). Every seed is `seed`.
 [[nodiscard]] ReproductionPlan reproductionPlan(bool quick, std::uint64_t seed = 1);
 
 /// How to run it.
