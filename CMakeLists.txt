@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(foothold VERSION 0.1.0 LANGUAGES CXX
+project(foothold VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Learned, map-based foothold selection for walking robots")
 
 set(CMAKE_CXX_STANDARD 20)

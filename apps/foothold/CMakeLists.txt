@@ -11,3 +11,4 @@ foreach(module ${app_modules})
 endforeach()
 target_link_libraries(foothold PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   foothold_compile_options)
+target_compile_definitions(foothold PRIVATE FOOTHOLD_VERSION="${PROJECT_VERSION}")

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
       "foothold: learned, map-based foothold selection for walking robots.\n"
       "Units are SI (m, rad, s) unless an option's name says otherwise (e.g. --yaw-deg)."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "foothold 0.1.0");
+  app.set_version_flag("--version", "foothold " FOOTHOLD_VERSION);
   addTerrainCommand(app);
   addScanCommand(app);
   addFeaturesCommand(app);
