@@ -17,16 +17,16 @@
 #include "foothold/grid/map_io.hpp"
 #include "foothold/learning/csv_table.hpp"
 #include "foothold/sim/hexapod_simulation.hpp"
+#include "json_fields.hpp"
 
 namespace foothold {
 namespace {
 
+using experiments_detail::fallCauseJson;
+using experiments_detail::numberOrNull;
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-
-nlohmann::json numberOrNull(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
 
 std::size_t causeIndex(FallCauseKind kind) {
   for (std::size_t k = 0; k < kFallCauses.size(); ++k) {
@@ -295,13 +295,7 @@ void writeGauntlet(const GauntletResult& r, const std::filesystem::path& dir) {
                          {"diverged", w.diverged},
                          {"mean_slip", numberOrNull(w.mean_slip)}};
     if (w.fell) {
-      wj["fall_cause"] = {
-          {"class", std::string(toString(w.fall_cause.kind))},
-          {"body_part", w.fall_cause.body_part},
-          {"leg", w.fall_cause.leg >= 0 ? nlohmann::json(std::string(legName(w.fall_cause.leg)))
-                                        : nlohmann::json(nullptr)},
-          {"time_s", numberOrNull(w.fall_cause.time)},
-          {"detail", w.fall_cause.detail}};
+      wj["fall_cause"] = fallCauseJson(w.fall_cause);
     }
     if (!w.error.empty()) wj["error"] = w.error;
     walks.push_back(std::move(wj));

@@ -20,9 +20,13 @@
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/mapping/heightfield_raycaster.hpp"
+#include "json_fields.hpp"
 
 namespace foothold {
 namespace {
+
+using experiments_detail::fallCauseJson;
+using experiments_detail::numberOrNull;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
@@ -527,10 +531,6 @@ void writeNumber(std::ostream& out, double v) {
   }
 }
 
-nlohmann::json numberOrNull(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
 std::string endReason(const WalkResult& r) {
   if (r.completed) return "completed";
   if (r.timed_out) return "timed out";
@@ -589,13 +589,7 @@ void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
   j["fell"] = r.fell;
   j["fall_time_s"] = numberOrNull(r.fall_time);
   if (r.fell) {
-    j["fall_cause"] = {
-        {"class", std::string(toString(r.fall_cause.kind))},
-        {"body_part", r.fall_cause.body_part},
-        {"leg", r.fall_cause.leg >= 0 ? nlohmann::json(std::string(legName(r.fall_cause.leg)))
-                                      : nlohmann::json(nullptr)},
-        {"time_s", numberOrNull(r.fall_cause.time)},
-        {"detail", r.fall_cause.detail}};
+    j["fall_cause"] = fallCauseJson(r.fall_cause);
   } else {
     j["fall_cause"] = nullptr;
   }

@@ -1,0 +1,27 @@
+// JSON fields the experiments' result files share (private to the module).
+#pragma once
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "foothold/experiments/fall_cause.hpp"
+
+namespace foothold::experiments_detail {
+
+/// A number, or null when it is NaN or infinite (JSON has neither).
+inline nlohmann::json numberOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+/// {class, body_part, leg, time_s, detail} of a fall (docs/walk.md).
+inline nlohmann::json fallCauseJson(const FallCause& cause) {
+  return {{"class", std::string(toString(cause.kind))},
+          {"body_part", cause.body_part},
+          {"leg", cause.leg >= 0 ? nlohmann::json(std::string(legName(cause.leg)))
+                                 : nlohmann::json(nullptr)},
+          {"time_s", numberOrNull(cause.time)},
+          {"detail", cause.detail}};
+}
+
+}  // namespace foothold::experiments_detail
