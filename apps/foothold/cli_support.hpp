@@ -1,4 +1,4 @@
-// Small helpers shared by the subcommands: parsing "x,y" style vectors,
+// Small functions shared by the subcommands: parsing "x,y" style vectors,
 // exit codes, and progress output.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Helpers private to the terrain module: portable random numbers, the
+// Functions private to the terrain module: portable random numbers, the
 // number format of error messages, and the loops that visit the cells under
 // an ellipse or a rotated rectangle (rocks, pits, blocks, stones).
 #pragma once

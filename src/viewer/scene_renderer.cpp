@@ -312,9 +312,9 @@ Placement place(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translat
 // A rotation whose x axis is `direction` (unit).
 Eigen::Matrix3d frameAlong(const Eigen::Vector3d& direction) {
   const Eigen::Vector3d x = direction.normalized();
-  const Eigen::Vector3d helper =
+  const Eigen::Vector3d reference =
       std::abs(x.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d y = helper.cross(x).normalized();
+  const Eigen::Vector3d y = reference.cross(x).normalized();
   Eigen::Matrix3d r;
   r.col(0) = x;
   r.col(1) = y;

@@ -1,4 +1,4 @@
-// Helpers of the experiments tests: a scratch directory per test, whole-file
+// Support for the experiments tests: a scratch directory per test, whole-file
 // reads, running the built `foothold` tool, and small protocols that keep the
 // simulated walks short.
 #pragma once

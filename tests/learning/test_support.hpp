@@ -1,4 +1,4 @@
-// Helpers shared by the learning and selection tests: a scratch directory
+// Support shared by the learning and selection tests: a scratch directory
 // per test and a runner for end-to-end runs of the `foothold` tool.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Helpers of the viewer tests: running the built tool (with Mesa's
+// Support for the viewer tests: running the built tool (with Mesa's
 // software renderer; no leak check of Mesa in sanitizer builds), a
 // short recorded walk shared by a test suite, and image checks that tell a
 // drawn scene from an empty or flat image.

@@ -1,4 +1,4 @@
-// Roll, pitch and yaw of a trunk pose, and the few pose helpers the
+// Roll, pitch and yaw of a trunk pose, and the few pose functions the
 // controller, the simulator and the reports share.
 //
 // Angles are the z-y-x (yaw, pitch, roll) Tait–Bryan angles of the rotation

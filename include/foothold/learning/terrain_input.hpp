@@ -2,7 +2,7 @@
 //
 // A decision surface is a polynomial in a chosen subset of K1..K4 (the paper
 // uses K1, K2 or K1, K2, K3; any non-empty subset works). TerrainInput names
-// one coefficient; the helpers here turn "K1,K2,K3" into a list, back into
+// one coefficient; the functions here turn "K1,K2,K3" into a list, back into
 // text, and pick the chosen values out of a TerrainCoefficients.
 #pragma once
 

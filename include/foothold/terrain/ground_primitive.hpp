@@ -1,4 +1,4 @@
-// The seven ground primitives the robot learns on (DESIGN.md §4, paper §V-A).
+// The seven ground primitives the robot learns on (docs/design.md "Ground primitives", paper §V-A).
 //
 // A primitive is a closed-form height profile p(x, y) defined around a centre
 // point and rotated by a yaw about it, so that a foot placed near the centre
@@ -41,7 +41,7 @@ namespace foothold {
 /// The seven ground primitives.
 enum class PrimitiveKind { kFlat, kSlope, kStepEdge, kStepBase, kHole, kHill, kRidge };
 
-/// The seven primitives in the order of DESIGN.md §4.
+/// The seven primitives in the order of docs/terrain.md.
 inline constexpr std::array<PrimitiveKind, 7> kGroundPrimitives{
     PrimitiveKind::kFlat, PrimitiveKind::kSlope, PrimitiveKind::kStepEdge, PrimitiveKind::kStepBase,
     PrimitiveKind::kHole, PrimitiveKind::kHill,  PrimitiveKind::kRidge};

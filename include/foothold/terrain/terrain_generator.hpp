@@ -21,7 +21,7 @@
 
 namespace foothold {
 
-/// Default cell side of generated terrains [m] (DESIGN.md §3).
+/// Default cell side of generated terrains [m] (docs/design.md "Conventions").
 inline constexpr double kDefaultTerrainResolution = 0.005;
 
 /// The grid of a W × H m terrain (size = (W, H)) whose cell (0, 0) is centred on

@@ -1,7 +1,7 @@
 // The names of the terrains foothold can generate.
 //
 // A TerrainKind selects one generator: flat ground, one of the seven ground
-// primitives of DESIGN.md §4, the random rough field the robot collects data
+// primitives of docs/terrain.md, the random rough field the robot collects data
 // on, the rocky mock-up of the paper's indoor terrain, or a flight of stairs.
 // The spelling used on the command line and in files ("step-edge", "rocky")
 // is the one toString returns and parseTerrainKind accepts.
