@@ -1,6 +1,7 @@
 foothold_add_module(learning
-  SOURCES csv_table.cpp decision_surface.cpp decision_surface_json.cpp discretiser.cpp
-          polynomial_basis.cpp sample_set.cpp terrain_input.cpp
+  SOURCES cross_validation.cpp csv_table.cpp decision_surface.cpp decision_surface_json.cpp
+          discretiser.cpp hyperparameter_search.cpp polynomial_basis.cpp prediction_quality.cpp
+          sample_set.cpp terrain_input.cpp
   DEPENDS foothold::features Eigen3::Eigen
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 # As in the features module: -ffp-contract=off keeps a·b + c as two rounded

@@ -84,16 +84,37 @@ void FitOptions::validate() const {
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) {
     throw InputError("rank_tolerance " + fmtDouble(rank_tolerance) + " is out of range (0, 1)");
   }
+  if (!(std::isfinite(ridge_lambda) && ridge_lambda >= 0.0)) {
+    throw InputError("ridge_lambda " + fmtDouble(ridge_lambda) + " must be a finite number >= 0");
+  }
+}
+
+void SurfaceValidation::validate() const {
+  const auto fail = [](const std::string& what) { throw InputError("validation record: " + what); };
+  if (folds < 2) fail("folds = " + std::to_string(folds) + " (at least 2)");
+  if (n == 0) fail("n = 0 held-out predictions");
+  if (outside_training_bounds > n) {
+    fail("outside_training_bounds = " + std::to_string(outside_training_bounds) +
+         " exceeds n = " + std::to_string(n));
+  }
+  if (!(std::isfinite(rmse) && rmse >= 0.0)) fail("rmse = " + fmtDouble(rmse) + " (finite, >= 0)");
+  // NaN (undefined) is allowed for r2 and spearman; -inf is not a measurement.
+  if (std::isinf(r2) || r2 > 1.0) fail("r2 = " + fmtDouble(r2) + " (at most 1)");
+  if (std::isinf(spearman) || spearman < -1.0 || spearman > 1.0) {
+    fail("spearman = " + fmtDouble(spearman) + " (in [-1, 1])");
+  }
+  if (candidates < 1) fail("candidates = " + std::to_string(candidates) + " (at least 1)");
 }
 
 DecisionSurface::DecisionSurface(TrainingPoints points, PolynomialBasis basis,
                                  std::vector<double> coefficients, FitStatistics statistics,
-                                 bool clamp)
+                                 bool clamp, double ridge_lambda)
     : points_(std::move(points)),
       inputs_(points_.inputs),
       basis_(std::move(basis)),
       coefficients_(std::move(coefficients)),
       statistics_(statistics),
+      ridge_lambda_(ridge_lambda),
       clamp_(clamp),
       input_count_(static_cast<int>(inputs_.size())) {
   if (points_.slip.size() > 0) {
@@ -123,10 +144,14 @@ DecisionSurface DecisionSurface::fit(const TrainingPoints& points, const FitOpti
   const std::string what = "a degree-" + std::to_string(options.degree) + " polynomial in " +
                            formatInputList(points.inputs);
 
-  if (n < m) {
+  // A ridge penalty makes the problem determined whatever the points (see
+  // FitOptions::ridge_lambda); without one the points must be enough.
+  const bool ridge = options.ridge_lambda > 0.0;
+  if (n < m && !ridge) {
     throw InputError("too few points to fit: " + std::to_string(n) + " training points, but " +
                      what + " has " + std::to_string(m) +
-                     " terms; use a lower degree, fewer inputs, or more bins or samples");
+                     " terms; use a lower degree, fewer inputs, more bins or samples, or a "
+                     "ridge penalty");
   }
   for (Eigen::Index i = 0; i < d; ++i) {
     if (options.degree > 0 && isFlat(points.lower[i], points.upper[i])) {
@@ -156,6 +181,22 @@ DecisionSurface DecisionSurface::fit(const TrainingPoints& points, const FitOpti
       design(p, t) = row[static_cast<std::size_t>(t)];
   }
 
+  // Ridge: min ‖A c − s‖² + n·λ·Σ_{t≥1} c_t² is the least-squares problem of
+  // A stacked on sqrt(n·λ) times the identity without its constant column,
+  // against s stacked on zeros. Without a penalty A and s are used as they are,
+  // so λ = 0 is the plain fit bit for bit.
+  Eigen::VectorXd target = points.slip;
+  if (ridge) {
+    const double weight = std::sqrt(static_cast<double>(n) * options.ridge_lambda);
+    Eigen::MatrixXd augmented = Eigen::MatrixXd::Zero(n + m - 1, m);
+    augmented.topRows(n) = design;
+    for (Eigen::Index t = 1; t < m; ++t)
+      augmented(n + t - 1, t) = weight;
+    design = std::move(augmented);
+    target.conservativeResize(n + m - 1);
+    target.tail(m - 1).setZero();
+  }
+
   Eigen::BDCSVD<Eigen::MatrixXd> singular_values(design);
   const Eigen::VectorXd& sigma = singular_values.singularValues();
   const double condition =
@@ -167,18 +208,20 @@ DecisionSurface DecisionSurface::fit(const TrainingPoints& points, const FitOpti
     Eigen::BDCSVD<Eigen::MatrixXd> svd(design, Eigen::ComputeThinU | Eigen::ComputeThinV);
     svd.setThreshold(options.rank_tolerance);
     rank = svd.rank();
-    c = svd.solve(points.slip);
+    c = svd.solve(target);
   } else {
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(design);
     qr.setThreshold(options.rank_tolerance);
     rank = qr.rank();
-    c = qr.solve(points.slip);
+    c = qr.solve(target);
   }
   if (rank < m) {
     throw InputError("the design matrix is rank-deficient (rank " + std::to_string(rank) + " of " +
                      std::to_string(m) + " terms, condition number " + fmtDouble(condition) +
                      "): the " + std::to_string(n) + " training points do not determine " + what +
-                     "; use a lower degree or fewer inputs");
+                     (ridge ? " even with ridge_lambda " + fmtDouble(options.ridge_lambda) : "") +
+                     "; use a lower degree or fewer inputs" +
+                     (ridge ? "" : ", or a ridge penalty"));
   }
   if (!c.allFinite()) throw InputError("least-squares fit of " + what + " gave non-finite terms");
 
@@ -189,7 +232,7 @@ DecisionSurface DecisionSurface::fit(const TrainingPoints& points, const FitOpti
   statistics.condition_number = condition;
   // The statistics describe the polynomial itself: computed unclamped.
   DecisionSurface surface(points, std::move(basis), std::vector<double>(c.data(), c.data() + m),
-                          statistics, false);
+                          statistics, false, options.ridge_lambda);
   double squares = 0.0;
   double worst = 0.0;
   for (Eigen::Index p = 0; p < n; ++p) {
@@ -203,6 +246,13 @@ DecisionSurface DecisionSurface::fit(const TrainingPoints& points, const FitOpti
   surface.statistics_.max_abs_residual = worst;
   surface.clamp_ = options.clamp_to_training_range;
   return surface;
+}
+
+DecisionSurface DecisionSurface::withValidation(const SurfaceValidation& validation) const {
+  validation.validate();
+  DecisionSurface out = *this;
+  out.validation_ = validation;
+  return out;
 }
 
 double DecisionSurface::evaluate(std::span<const double> x) const noexcept {

@@ -1,6 +1,8 @@
 // JSON persistence of DecisionSurface (format described in docs/learning.md).
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -74,6 +76,82 @@ class Reader {
   std::string source_;
 };
 
+// A metric that may be undefined: NaN is written as null.
+json optionalNumber(double v) {
+  return std::isnan(v) ? json(nullptr) : json(v);
+}
+
+json validationToJson(const std::optional<SurfaceValidation>& record) {
+  if (!record) return nullptr;
+  const SurfaceValidation& v = *record;
+  return {{"method", "grouped_k_fold"},
+          {"folds", v.folds},
+          {"group_by", v.group_by.empty() ? json(nullptr) : json(v.group_by)},
+          {"seed", v.seed},
+          {"n", v.n},
+          {"outside_training_bounds", v.outside_training_bounds},
+          {"rmse", v.rmse},
+          {"r2", optionalNumber(v.r2)},
+          {"spearman", optionalNumber(v.spearman)},
+          {"candidates", v.candidates},
+          {"chosen_by_validation",
+           {{"degree", v.degree_searched},
+            {"bins_per_axis", v.bins_searched},
+            {"ridge_lambda", v.ridge_searched}}}};
+}
+
+std::optional<SurfaceValidation> validationFromJson(const Reader& r, const json& value) {
+  if (value.is_null()) return std::nullopt;
+  if (!value.is_object()) r.fail("validation", "must be an object or null");
+  constexpr long long kMaxCount = 1LL << 40;
+  const auto key = [](const std::string& k) { return "validation." + k; };
+  const auto member = [&](const std::string& k) -> const json& {
+    return r.member(value, "validation", k);
+  };
+  const auto metric = [&](const std::string& k) {
+    const json& m = member(k);
+    return m.is_null() ? std::numeric_limits<double>::quiet_NaN() : r.number(m, key(k));
+  };
+  const auto flag = [&](const json& object, const std::string& k) {
+    const json& b = r.member(object, "validation.chosen_by_validation", k);
+    if (!b.is_boolean()) r.fail("validation.chosen_by_validation." + k, "must be true or false");
+    return b.get<bool>();
+  };
+  const json& method = member("method");
+  if (!method.is_string() || method.get<std::string>() != "grouped_k_fold") {
+    r.fail(key("method"), "must be \"grouped_k_fold\"");
+  }
+  SurfaceValidation v;
+  v.folds = static_cast<int>(r.integer(member("folds"), key("folds"), 2, kMaxCount));
+  const json& group = member("group_by");
+  if (!group.is_null() && (!group.is_string() || group.get<std::string>().empty())) {
+    r.fail(key("group_by"), "must be a column name or null");
+  }
+  v.group_by = group.is_null() ? std::string() : group.get<std::string>();
+  const json& seed = member("seed");
+  if (!seed.is_number_unsigned()) r.fail(key("seed"), "must be an integer >= 0");
+  v.seed = seed.get<std::uint64_t>();
+  v.n = static_cast<std::size_t>(r.integer(member("n"), key("n"), 1, kMaxCount));
+  v.outside_training_bounds = static_cast<std::size_t>(r.integer(member("outside_training_bounds"),
+                                                                 key("outside_training_bounds"), 0,
+                                                                 static_cast<long long>(v.n)));
+  v.rmse = r.number(member("rmse"), key("rmse"));
+  v.r2 = metric("r2");
+  v.spearman = metric("spearman");
+  v.candidates = static_cast<int>(
+      r.integer(member("candidates"), key("candidates"), 1, std::numeric_limits<int>::max()));
+  const json& chosen = member("chosen_by_validation");
+  v.degree_searched = flag(chosen, "degree");
+  v.bins_searched = flag(chosen, "bins_per_axis");
+  v.ridge_searched = flag(chosen, "ridge_lambda");
+  try {
+    v.validate();
+  } catch (const InputError& e) {
+    throw InputError(r.source() + ": key 'validation': " + e.what());
+  }
+  return v;
+}
+
 json vectorToJson(const Eigen::VectorXd& v) {
   json out = json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i)
@@ -107,6 +185,7 @@ std::string DecisionSurface::toJson() const {
   doc["exponents"] = exponents;
   doc["coefficients"] = coefficients_;
   doc["prediction_clamp"] = clamp_ ? "training_range" : "none";
+  doc["ridge_lambda"] = ridge_lambda_;
   doc["fit"] = {{"points", statistics_.points},
                 {"terms", statistics_.terms},
                 {"rank", statistics_.rank},
@@ -122,6 +201,7 @@ std::string DecisionSurface::toJson() const {
                             {"centres", centres},
                             {"mean_slip", vectorToJson(points_.slip)},
                             {"counts", points_.counts}};
+  doc["validation"] = validationToJson(validation_);
   return doc.dump(2) + "\n";
 }
 
@@ -165,6 +245,13 @@ DecisionSurface DecisionSurface::fromJson(std::string_view text, const std::stri
       r.fail("prediction_clamp", "must be \"training_range\" or \"none\"");
     }
     clamp = mode.get<std::string>() == "training_range";
+  }
+  double ridge_lambda = 0.0;  // versions 1 and 2 had no ridge penalty
+  std::optional<SurfaceValidation> validation;
+  if (format_version >= 3) {
+    ridge_lambda = r.number(r.member(doc, "", "ridge_lambda"), "ridge_lambda");
+    if (ridge_lambda < 0.0) r.fail("ridge_lambda", "must be >= 0");
+    validation = validationFromJson(r, r.member(doc, "", "validation"));
   }
   const json& kind = r.member(doc, "", "kind");
   if (!kind.is_string() || kind.get<std::string>() != kKind) {
@@ -267,8 +354,10 @@ DecisionSurface DecisionSurface::fromJson(std::string_view text, const std::stri
     points.counts.push_back(static_cast<int>(
         r.integer(count, "training_points.counts", 1, std::numeric_limits<int>::max())));
   }
-  return DecisionSurface(std::move(points), std::move(basis), std::move(coefficients), statistics,
-                         clamp);
+  DecisionSurface surface(std::move(points), std::move(basis), std::move(coefficients), statistics,
+                          clamp, ridge_lambda);
+  surface.validation_ = std::move(validation);
+  return surface;
 }
 
 }  // namespace foothold

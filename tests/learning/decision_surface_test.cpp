@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
@@ -19,6 +20,7 @@ namespace foothold {
 namespace {
 
 using testing::CoefficientBox;
+using testing::errorOf;
 using testing::knownSlipPolynomial;
 using testing::makeSyntheticSamples;
 
@@ -26,15 +28,6 @@ const std::vector<TerrainInput> kK1K2K3 = {TerrainInput::kK1, TerrainInput::kK2,
 // Noise of the synthetic slip and the tolerance a fit to it must meet.
 constexpr double kNoise = 0.02;
 constexpr double kNoisyTolerance = 0.005;
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
 
 // Points spread over the box (and 20 % beyond it) for comparing predictions.
 std::vector<TerrainCoefficients> probePoints(int count, double overshoot = 0.0) {
@@ -485,6 +478,158 @@ TEST_F(SurfaceJson, InconsistentContentIsAnError) {
             std::string::npos);
   EXPECT_NE(errorOf([] { (void)DecisionSurface::load("/nonexistent/s.json"); }).find("cannot open"),
             std::string::npos);
+}
+
+SurfaceValidation sampleValidation() {
+  SurfaceValidation v;
+  v.folds = 5;
+  v.group_by = "trial";
+  v.seed = 18446744073709551557ULL;  // a uint64 beyond any int64
+  v.n = 2999;
+  v.outside_training_bounds = 17;
+  v.rmse = 0.0204619371;
+  v.r2 = -0.1 / 3.0;  // negative and not a short decimal
+  v.spearman = 0.7123456789012345;
+  v.candidates = 64;
+  v.degree_searched = true;
+  v.bins_searched = false;
+  v.ridge_searched = true;
+  return v;
+}
+
+void expectSameValidation(const SurfaceValidation& a, const SurfaceValidation& b) {
+  EXPECT_EQ(a.folds, b.folds);
+  EXPECT_EQ(a.group_by, b.group_by);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.n, b.n);
+  EXPECT_EQ(a.outside_training_bounds, b.outside_training_bounds);
+  for (const auto& [x, y] :
+       {std::pair{a.rmse, b.rmse}, std::pair{a.r2, b.r2}, std::pair{a.spearman, b.spearman}}) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(x), std::bit_cast<std::uint64_t>(y));
+  }
+  EXPECT_EQ(a.candidates, b.candidates);
+  EXPECT_EQ(a.degree_searched, b.degree_searched);
+  EXPECT_EQ(a.bins_searched, b.bins_searched);
+  EXPECT_EQ(a.ridge_searched, b.ridge_searched);
+}
+
+TEST_F(SurfaceJson, AValidationRecordIsAttachedToANewSurface) {
+  EXPECT_FALSE(surface.validation().has_value());
+  const DecisionSurface validated = surface.withValidation(sampleValidation());
+  ASSERT_TRUE(validated.validation().has_value());
+  expectSameValidation(*validated.validation(), sampleValidation());
+  EXPECT_FALSE(surface.validation().has_value()) << "the original is unchanged";
+  for (const auto& k : probePoints(100, 0.2)) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(validated.evaluate(k)),
+              std::bit_cast<std::uint64_t>(surface.evaluate(k)));
+  }
+  SurfaceValidation bad = sampleValidation();
+  bad.folds = 1;
+  EXPECT_NE(errorOf([&] { (void)surface.withValidation(bad); }).find("folds"), std::string::npos);
+  bad = sampleValidation();
+  bad.outside_training_bounds = bad.n + 1;
+  EXPECT_THROW((void)surface.withValidation(bad), InputError);
+  bad = sampleValidation();
+  bad.r2 = 1.5;
+  EXPECT_THROW((void)surface.withValidation(bad), InputError);
+  bad = sampleValidation();
+  bad.rmse = std::nan("");
+  EXPECT_THROW((void)surface.withValidation(bad), InputError);
+}
+
+TEST_F(SurfaceJson, VersionThreeRoundTripsTheValidationBitIdentically) {
+  testing::ScratchDirectory dir;
+  FitOptions ridge{3};
+  ridge.ridge_lambda = 0.001;
+  const DecisionSurface fitted = DecisionSurface::fit(surface.trainingPoints(), ridge);
+  const DecisionSurface validated = fitted.withValidation(sampleValidation());
+  validated.save(dir / "s.json");
+  const DecisionSurface back = DecisionSurface::load(dir / "s.json");
+  EXPECT_EQ(back.toJson(), validated.toJson());
+  EXPECT_EQ(back.ridgeLambda(), 0.001);
+  ASSERT_TRUE(back.validation().has_value());
+  expectSameValidation(*back.validation(), sampleValidation());
+  for (const auto& k : probePoints(500, 0.3)) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(back.evaluate(k)),
+              std::bit_cast<std::uint64_t>(validated.evaluate(k)));
+  }
+  const auto doc = nlohmann::json::parse(validated.toJson());
+  EXPECT_EQ(doc["format_version"], 3);
+  EXPECT_EQ(doc["validation"]["method"], "grouped_k_fold");
+  EXPECT_EQ(doc["validation"]["chosen_by_validation"]["bins_per_axis"], false);
+  // Undefined metrics and per-sample folds are null, and come back so.
+  SurfaceValidation undefined = sampleValidation();
+  undefined.spearman = std::nan("");
+  undefined.r2 = std::nan("");
+  undefined.group_by.clear();
+  const DecisionSurface u = surface.withValidation(undefined);
+  const auto udoc = nlohmann::json::parse(u.toJson());
+  EXPECT_TRUE(udoc["validation"]["spearman"].is_null());
+  EXPECT_TRUE(udoc["validation"]["group_by"].is_null());
+  const DecisionSurface uback = DecisionSurface::fromJson(u.toJson(), "s.json");
+  expectSameValidation(*uback.validation(), undefined);
+  EXPECT_EQ(uback.toJson(), u.toJson());
+  // Without a record, "validation" is null.
+  EXPECT_TRUE(nlohmann::json::parse(surface.toJson())["validation"].is_null());
+  EXPECT_FALSE(DecisionSurface::fromJson(surface.toJson(), "s.json").validation().has_value());
+}
+
+TEST_F(SurfaceJson, VersionTwoFilesLoadWithoutRidgeOrValidation) {
+  auto doc = nlohmann::json::parse(surface.withValidation(sampleValidation()).toJson());
+  doc["format_version"] = 2;
+  doc.erase("ridge_lambda");
+  doc.erase("validation");
+  const DecisionSurface old = DecisionSurface::fromJson(doc.dump(), "old.json");
+  EXPECT_EQ(old.ridgeLambda(), 0.0);
+  EXPECT_FALSE(old.validation().has_value());
+  EXPECT_TRUE(old.clampsPredictions());
+  for (const auto& k : probePoints(200, 0.2)) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(old.evaluate(k)),
+              std::bit_cast<std::uint64_t>(surface.evaluate(k)));
+  }
+  // Saved again, it is a version-3 file.
+  EXPECT_EQ(nlohmann::json::parse(old.toJson())["format_version"], 3);
+  // A version-3 file must have both keys.
+  doc["format_version"] = 3;
+  EXPECT_NE(loadError(doc).find("missing key 'ridge_lambda'"), std::string::npos);
+  doc["ridge_lambda"] = 0.0;
+  EXPECT_NE(loadError(doc).find("missing key 'validation'"), std::string::npos);
+  doc["validation"] = nullptr;
+  EXPECT_NO_THROW((void)DecisionSurface::fromJson(doc.dump(), "s.json"));
+  doc["ridge_lambda"] = -1.0;
+  EXPECT_NE(loadError(doc).find("'ridge_lambda'"), std::string::npos);
+}
+
+TEST_F(SurfaceJson, AMalformedValidationRecordIsAnError) {
+  const auto original = nlohmann::json::parse(surface.withValidation(sampleValidation()).toJson());
+  const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> cases = {
+      {[](auto& v) { v = "yes"; }, "'validation' must be an object or null"},
+      {[](auto& v) { v.erase("rmse"); }, "missing key 'validation.rmse'"},
+      {[](auto& v) { v["method"] = "holdout"; }, "'validation.method'"},
+      {[](auto& v) { v["folds"] = 1; }, "'validation.folds'"},
+      {[](auto& v) { v["folds"] = 2.5; }, "'validation.folds' must be an integer"},
+      {[](auto& v) { v["n"] = 0; }, "'validation.n'"},
+      {[](auto& v) { v["outside_training_bounds"] = 3000; },
+       "'validation.outside_training_bounds'"},
+      {[](auto& v) { v["rmse"] = "small"; }, "'validation.rmse' must be a number"},
+      {[](auto& v) { v["rmse"] = -0.1; }, "rmse"},
+      {[](auto& v) { v["r2"] = 1.5; }, "r2"},
+      {[](auto& v) { v["spearman"] = -1.5; }, "spearman"},
+      {[](auto& v) { v["seed"] = -3; }, "'validation.seed'"},
+      {[](auto& v) { v["group_by"] = 7; }, "'validation.group_by'"},
+      {[](auto& v) { v["candidates"] = 0; }, "'validation.candidates'"},
+      {[](auto& v) { v["chosen_by_validation"]["degree"] = "yes"; },
+       "'validation.chosen_by_validation.degree'"},
+      {[](auto& v) { v["chosen_by_validation"].erase("ridge_lambda"); },
+       "missing key 'validation.chosen_by_validation.ridge_lambda'"},
+  };
+  for (const auto& [mutate, expected] : cases) {
+    auto doc = original;
+    mutate(doc["validation"]);
+    const std::string message = loadError(doc);
+    EXPECT_NE(message.find(expected), std::string::npos) << expected << " / " << message;
+    EXPECT_NE(message.find("s.json"), std::string::npos) << message;
+  }
 }
 
 }  // namespace

@@ -94,4 +94,21 @@ inline SampleSet makeSyntheticSamples(
   return set;
 }
 
+/// `trials` × `per_trial` samples drawn as makeSyntheticSamples draws them,
+/// with the descriptive columns of a collected sample file's first two:
+/// `trial` (0..trials−1, per_trial consecutive rows each) and `leg` (0..5).
+inline SampleSet makeTrialSamples(int trials, int per_trial, double noise,
+                                  const std::function<double(const TerrainCoefficients&)>& truth,
+                                  std::uint64_t seed = kSyntheticSeed,
+                                  const CoefficientBox& box = {}) {
+  SampleSet set = makeSyntheticSamples(trials * per_trial, noise, truth, seed, box);
+  set.label_names = {"trial", "leg"};
+  set.labels.clear();
+  for (int s = 0; s < trials * per_trial; ++s) {
+    set.labels.push_back(std::to_string(s / per_trial));
+    set.labels.push_back(std::to_string(s % 6));
+  }
+  return set;
+}
+
 }  // namespace foothold::testing

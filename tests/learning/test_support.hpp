@@ -1,5 +1,6 @@
 // Support shared by the learning and selection tests: a scratch directory
-// per test and a runner for end-to-end runs of the `foothold` tool.
+// per test, a runner for end-to-end runs of the `foothold` tool, and the
+// message of an expected InputError.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -9,10 +10,23 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
+#include "foothold/core/error.hpp"
+
 namespace foothold::testing {
+
+/// The message of the InputError `f` throws, or "(no InputError)".
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
 
 /// A fresh directory under the system temp dir, removed at destruction.
 class ScratchDirectory {
