@@ -121,8 +121,9 @@ TEST_F(ExperimentCommands, RockyScenarioWritesBothWalksAndItsNumbers) {
       samples << k1 << ',' << k2 << ",3,0," << 0.05 + 2.0 * k2 << '\n';
     }
   }
-  const auto learn = runCli("learn --samples " + (dir_ / "samples.csv").string() +
-                            " --inputs K1,K2 --degree 1 --out " + (dir_ / "s.json").string());
+  const auto learn =
+      runCli("learn --samples " + (dir_ / "samples.csv").string() +
+             " --inputs K1,K2 --degree 1 --folds 0 --out " + (dir_ / "s.json").string());
   ASSERT_EQ(learn.exit_code, 0) << learn.output;
   const fs::path out = dir_ / "rocky";
   // The scenario also draws its walks in 3-D (OpenGL): the render environment.

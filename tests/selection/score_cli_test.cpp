@@ -29,9 +29,10 @@ class ScoreCli : public ::testing::Test {
                       2000, 0.001, [](const TerrainCoefficients& k) { return 0.05 + 3 * k.k2; },
                       testing::kSyntheticSeed, box),
                   dir / "samples.csv");
-    const CliRun learned = runCli(dir, "learn --samples '" + (dir / "samples.csv").string() +
-                                           "' --inputs K1,K2 --degree 1 --bins 6 --out '" +
-                                           (dir / "surface.json").string() + "'");
+    const CliRun learned =
+        runCli(dir, "learn --samples '" + (dir / "samples.csv").string() +
+                        "' --inputs K1,K2 --degree 1 --bins 6 --folds 0 --out '" +
+                        (dir / "surface.json").string() + "'");
     ASSERT_EQ(learned.exit_code, 0) << learned.err;
   }
   CliRun score(const std::string& extra, const std::string& map = "step.csv") {

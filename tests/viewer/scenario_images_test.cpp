@@ -31,8 +31,9 @@ TEST_F(ScenarioImages, RockyScenarioWritesA3dPictureOfEachWalk) {
     }
   }
   const fs::path surface = root_ / "scenario_surface.json";
-  const CliResult learn = runCli("learn --samples " + samples.string() +
-                                 " --inputs K1,K2 --degree 1 --bins 4 --out " + surface.string());
+  const CliResult learn =
+      runCli("learn --samples " + samples.string() +
+             " --inputs K1,K2 --degree 1 --bins 4 --folds 0 --out " + surface.string());
   ASSERT_EQ(learn.exit_code, 0) << learn.output;
 
   const fs::path out = root_ / "scenario";
