@@ -65,12 +65,12 @@ struct HyperparameterSearch {
 };
 
 /// Validation r² values within this of the best count as tied with it, and the
-/// simplest of the tied candidates is chosen. Between nested models (a degree
-/// more, more bins) that both fit, cross-validation tells the better one from
-/// the other only by differences of this order or less — on 5000 synthetic
-/// samples of a cubic, degree 4 beat degree 3 by 1e-4 to 2e-4 in r² for some
-/// seeds — and a difference that small is worth nothing to the selector, while
-/// the simpler surface extrapolates more tamely.
+/// simplest of the tied candidates is chosen. A candidate with more terms than
+/// the data need loses to the right one only by about the chance in the folds
+/// (on 5000 synthetic samples of a cubic, degree 4 or 5 came out on top in 3
+/// of 10 data seeds, by up to 7e-5; on collected slip samples the chance is
+/// of order 1e-3), a difference worth nothing to the selector, while the
+/// simpler surface extrapolates more tamely (docs/learning.md, "Validation").
 inline constexpr double kValidationR2Tie = 1e-3;
 
 /// Index of the best of `candidates` by the rule: the highest validation r²;
