@@ -1,11 +1,14 @@
 // Speed of the terrain coefficients K1..K4 (targets on one core: one
-// 15 × 15 window under 2 µs; a whole 400 × 400 map at ≥ 50 M cells/s).
+// 15 × 15 window under 2 µs; a whole 400 × 400 map at ≥ 50 M cells/s) and of
+// the terrain descriptors (whole 400 × 400 map at ≥ 50 M cells/s; a 15 × 15
+// window well under 10 µs).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <random>
 
 #include "foothold/features/terrain_coefficients.hpp"
+#include "foothold/features/terrain_descriptors.hpp"
 
 namespace {
 
@@ -82,6 +85,63 @@ void BM_SingleCell(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SingleCell);
+
+// The whole descriptor set over a 400 × 400 map (items/s = cells/s). `flat`
+// is the edge search's worst case: no edge anywhere, so every cell searches
+// the whole 4 cm disc.
+void BM_DescriptorsWholeMap400(benchmark::State& state, bool flat) {
+  foothold::HeightGrid map = roughMap(400, 400);
+  if (flat) map.fill(0.01);
+  foothold::DescriptorWorkspace workspace;
+  foothold::DescriptorBlock out;
+  const foothold::TerrainDescriptorParams params;
+  foothold::computeDescriptorMap(map, nullptr, params, workspace, out);  // allocate once
+  for (auto _ : state) {
+    foothold::computeDescriptorMap(map, nullptr, params, workspace, out);
+    benchmark::DoNotOptimize(out.values.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * 400 * 400);
+}
+BENCHMARK_CAPTURE(BM_DescriptorsWholeMap400, rough, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DescriptorsWholeMap400, flat, true)->Unit(benchmark::kMicrosecond);
+
+// Descriptors of a 15 × 15 window (the selection window) at random places.
+void BM_DescriptorsWindow15(benchmark::State& state, bool flat) {
+  foothold::HeightGrid map = roughMap(400, 400);
+  if (flat) map.fill(0.01);
+  foothold::DescriptorWorkspace workspace;
+  foothold::DescriptorBlock out;
+  const foothold::TerrainDescriptorParams params;
+  std::mt19937 rng(kSeed);
+  std::uniform_int_distribution<int> corner(0, 400 - 15);
+  std::vector<foothold::CellIndex> firsts(256);
+  for (auto& f : firsts)
+    f = {corner(rng), corner(rng)};
+  foothold::computeDescriptorBlock(map, nullptr, firsts[0], 15, 15, params, workspace, out);
+  std::size_t next = 0;
+  for (auto _ : state) {
+    foothold::computeDescriptorBlock(map, nullptr, firsts[next], 15, 15, params, workspace, out);
+    next = (next + 1) % firsts.size();
+    benchmark::DoNotOptimize(out.values.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * 15 * 15);
+}
+BENCHMARK_CAPTURE(BM_DescriptorsWindow15, rough, false);
+BENCHMARK_CAPTURE(BM_DescriptorsWindow15, flat, true);
+
+void BM_DescriptorsSingleCell(benchmark::State& state) {
+  const foothold::HeightGrid map = roughMap(400, 400);
+  int col = 10;
+  for (auto _ : state) {
+    auto d = foothold::computeDescriptors(map, nullptr, {200, col});
+    benchmark::DoNotOptimize(d);
+    col = col == 390 ? 10 : col + 1;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_DescriptorsSingleCell);
 
 }  // namespace
 

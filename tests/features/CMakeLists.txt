@@ -1,5 +1,6 @@
 foothold_add_test(features
-  SOURCES terrain_coefficients_test.cpp arccos_test.cpp features_command_test.cpp
+  SOURCES terrain_coefficients_test.cpp terrain_descriptors_test.cpp arccos_test.cpp
+          features_command_test.cpp
   DEPENDS foothold::features)
 # arccos_test checks the module's private arccos (src/features/arccos.hpp).
 target_include_directories(foothold_features_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
