@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -161,173 +162,266 @@ void prepare(DescriptorWorkspace& ws, const TerrainDescriptorParams& p, double r
       ws.edge_level_end_.push_back(k + 1);
     }
   }
+  // Level index of the first edge offset beyond each disc (levels never
+  // straddle a disc boundary: a level has one r²).
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const double limit = discLimit(radii[k], resolution);
+    std::size_t level = 0;
+    while (level < ws.edge_level_end_.size()) {
+      const auto& e = ws.edge_[ws.edge_level_end_[level] - 1];
+      if (static_cast<double>(e.di * e.di + e.dj * e.dj) > limit) break;
+      ++level;
+    }
+    ws.edge_start_[k] = level;
+  }
+  ws.stride_ = 0;
   ws.prepared_ = true;
 }
 
-// Row accumulators of the block kernel, one array of `cols` doubles each.
-enum Acc : std::size_t { kSum, kAbs, kMin, kMax, kSz, kSx, kSy, kSs, kDist, kAccCount };
+/// Offset tables into a padded block of row stride `stride`.
+void setStride(DescriptorWorkspace& ws, std::ptrdiff_t stride) {
+  if (ws.stride_ == stride) return;
+  ws.sum_offsets_.clear();
+  const int h = kHalfWidth[2];
+  for (int level = 0; level < 3; ++level) {
+    for (int di = -h; di <= h; ++di) {
+      for (int dj = -h; dj <= h; ++dj) {
+        if ((di == 0 && dj == 0) || sumLevel(di, dj) != level) continue;
+        ws.sum_offsets_.push_back(di * stride + dj);
+      }
+    }
+  }
+  ws.disc_offsets_.clear();
+  for (const auto& o : ws.disc_)
+    ws.disc_offsets_.push_back(o.di * stride + o.dj);
+  ws.edge_offsets_.clear();
+  for (const auto& o : ws.edge_)
+    ws.edge_offsets_.push_back(o.di * stride + o.dj);
+  ws.plane_offsets_.clear();
+  const int w = ws.params_.plane_half_width;
+  for (int di = -w; di <= w; ++di)
+    for (int dj = -w; dj <= w; ++dj)
+      ws.plane_offsets_.push_back(di * stride + dj);
+  ws.stride_ = stride;
+}
 
+// The block kernels work on chunks of kChunk adjacent cells of one row, held
+// in registers as GCC vectors of four doubles while every offset of a
+// neighbourhood is visited; the padded block is wide enough that a chunk
+// never needs a bounds check. Vector operations are element-wise IEEE
+// operations, so each cell sees exactly the arithmetic of
+// computeDescriptors, in the same order.
+// The vectors never cross a non-inlined call, so the ABI note GCC gives for
+// 32-byte vectors in the baseline clone does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+typedef double Vec __attribute__((vector_size(32)));
+typedef long long VecMask __attribute__((vector_size(32)));
+constexpr int kLanes = 4;
+constexpr int kVecs = 4;  // vectors per chunk
+constexpr int kChunk = kLanes * kVecs;
+
+inline Vec load(const double* p) noexcept {
+  Vec v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(double* p, Vec v) noexcept {
+  std::memcpy(p, &v, sizeof v);
+}
+inline Vec broadcast(double x) noexcept {
+  return Vec{x, x, x, x};
+}
+inline Vec vabs(Vec v) noexcept {
+  const VecMask mask = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL,
+                        0x7fffffffffffffffLL};
+  return reinterpret_cast<Vec>(reinterpret_cast<VecMask>(v) & mask);
+}
+inline bool allSet(VecMask m) noexcept {
+  return m[0] && m[1] && m[2] && m[3];
+}
+
+// Row buffer layout: descriptor d of padded column j at row_out[d·cols + j].
 struct RowContext {
-  const double* zc;  // centre heights of the row (inside the padded block)
-  std::ptrdiff_t stride;
-  int cols;
-  double* acc;  // kAccCount × cols
-  std::array<double*, kCount> out;
+  const double* zc;  // first centre height of the row in the padded block
+  int chunks;        // kChunk-wide chunks in the row
+  double* out;       // row buffer
+  std::size_t cols;  // padded columns of the row buffer (chunks · kChunk)
 };
 
 FOOTHOLD_DESCRIPTOR_CLONES
-void windowSumsRow(const RowContext& row, int half_width_max) {
-  const int n = row.cols;
-  double* __restrict s = row.acc + kSum * n;
-  double* __restrict a = row.acc + kAbs * n;
-  const double* __restrict zc = row.zc;
-  for (int j = 0; j < n; ++j) {
-    s[j] = 0.0;
-    a[j] = 0.0;
-  }
-  for (int level = 0; level < 3; ++level) {
-    for (int di = -half_width_max; di <= half_width_max; ++di) {
-      for (int dj = -half_width_max; dj <= half_width_max; ++dj) {
-        if ((di == 0 && dj == 0) || sumLevel(di, dj) != level) continue;
-        const double* __restrict zn = zc + di * row.stride + dj;
-        for (int j = 0; j < n; ++j) {
-          const double d = zc[j] - zn[j];
-          s[j] += d;
-          a[j] += std::fabs(d);
+void windowSumsRow(const RowContext& row, const DescriptorWorkspace& ws) {
+  const std::ptrdiff_t* offsets = ws.sum_offsets_.data();
+  const std::array<int, 3> ends = {8, 24, 80};
+  for (int q = 0; q < row.chunks; ++q) {
+    const double* zc = row.zc + q * kChunk;
+    Vec c[kVecs], s[kVecs], a[kVecs];
+    for (int v = 0; v < kVecs; ++v) {
+      c[v] = load(zc + v * kLanes);
+      s[v] = broadcast(0.0);
+      a[v] = broadcast(0.0);
+    }
+    int o = 0;
+    for (int level = 0; level < 3; ++level) {
+      for (; o < ends[level]; ++o) {
+        const double* zn = zc + offsets[o];
+        for (int v = 0; v < kVecs; ++v) {
+          const Vec d = c[v] - load(zn + v * kLanes);
+          s[v] += d;
+          a[v] += vabs(d);
         }
       }
-    }
-    double* __restrict k1 = row.out[2 * level];
-    double* __restrict k2 = row.out[2 * level + 1];
-    const double m = kOtherCells[level];
-    for (int j = 0; j < n; ++j) {
-      k1[j] = s[j] / m;
-      k2[j] = a[j] / m;
+      double* k1 = row.out + static_cast<std::size_t>(2 * level) * row.cols + q * kChunk;
+      double* k2 = k1 + row.cols;
+      const Vec m = broadcast(kOtherCells[level]);
+      for (int v = 0; v < kVecs; ++v) {
+        store(k1 + v * kLanes, s[v] / m);
+        store(k2 + v * kLanes, a[v] / m);
+      }
     }
   }
 }
 
 FOOTHOLD_DESCRIPTOR_CLONES
 void dropRiseRow(const RowContext& row, const DescriptorWorkspace& ws) {
-  const int n = row.cols;
-  double* __restrict mn = row.acc + kMin * n;
-  double* __restrict mx = row.acc + kMax * n;
-  const double* __restrict zc = row.zc;
-  for (int j = 0; j < n; ++j) {
-    mn[j] = zc[j];
-    mx[j] = zc[j];
-  }
-  int begin = 0;
-  for (int k = 0; k < 3; ++k) {
-    for (int o = begin; o < ws.disc_end_[k]; ++o) {
-      const double* __restrict zn = zc + ws.disc_[o].di * row.stride + ws.disc_[o].dj;
+  const std::ptrdiff_t* offsets = ws.disc_offsets_.data();
+  for (int q = 0; q < row.chunks; ++q) {
+    const double* zc = row.zc + q * kChunk;
+    Vec c[kVecs], mn[kVecs], mx[kVecs];
+    for (int v = 0; v < kVecs; ++v) {
+      c[v] = load(zc + v * kLanes);
+      mn[v] = c[v];
+      mx[v] = c[v];
+    }
+    int o = 0;
+    for (int k = 0; k < 3; ++k) {
       // NaN neighbours fail both comparisons and are skipped; a NaN centre
       // stays NaN.
-      for (int j = 0; j < n; ++j) {
-        const double v = zn[j];
-        mn[j] = v < mn[j] ? v : mn[j];
-        mx[j] = v > mx[j] ? v : mx[j];
+      for (; o < ws.disc_end_[k]; ++o) {
+        const double* zn = zc + offsets[o];
+        for (int v = 0; v < kVecs; ++v) {
+          const Vec x = load(zn + v * kLanes);
+          mn[v] = x < mn[v] ? x : mn[v];
+          mx[v] = x > mx[v] ? x : mx[v];
+        }
       }
-    }
-    begin = std::max(begin, ws.disc_end_[k]);
-    double* __restrict drop = row.out[idx(Descriptor::kDropFoot) + 2 * k];
-    double* __restrict rise = row.out[idx(Descriptor::kRiseFoot) + 2 * k];
-    for (int j = 0; j < n; ++j) {
-      drop[j] = zc[j] - mn[j];
-      rise[j] = mx[j] - zc[j];
+      double* drop = row.out + (idx(Descriptor::kDropFoot) + 2 * k) * row.cols + q * kChunk;
+      double* rise = drop + row.cols;
+      for (int v = 0; v < kVecs; ++v) {
+        store(drop + v * kLanes, c[v] - mn[v]);
+        store(rise + v * kLanes, mx[v] - c[v]);
+      }
     }
   }
 }
 
 FOOTHOLD_DESCRIPTOR_CLONES
-void planeRow(const RowContext& row, int w, double resolution, double second_moment) {
-  const int n = row.cols;
-  double* __restrict sz = row.acc + kSz * n;
-  double* __restrict sx = row.acc + kSx * n;
-  double* __restrict sy = row.acc + kSy * n;
-  double* __restrict ss = row.acc + kSs * n;
-  const double* __restrict zc = row.zc;
-  for (int j = 0; j < n; ++j) {
-    sz[j] = 0.0;
-    sx[j] = 0.0;
-    sy[j] = 0.0;
-    ss[j] = 0.0;
-  }
+void planeRow(const RowContext& row, const DescriptorWorkspace& ws, double second_moment) {
+  constexpr int kPlaneVecs = 2;  // four accumulators: fewer cells fit in registers
+  const int w = ws.params_.plane_half_width;
+  const double res = ws.resolution_;
   const double cells = static_cast<double>((2 * w + 1) * (2 * w + 1));
-  for (int di = -w; di <= w; ++di) {
-    for (int dj = -w; dj <= w; ++dj) {
-      const double x = dj * resolution;
-      const double y = di * resolution;
-      const double* __restrict zn = zc + di * row.stride + dj;
-      for (int j = 0; j < n; ++j) {
-        const double d = zn[j] - zc[j];
-        sz[j] += d;
-        sx[j] += x * d;
-        sy[j] += y * d;
+  const std::ptrdiff_t* offsets = ws.plane_offsets_.data();
+  for (int q = 0; q < row.chunks * (kVecs / kPlaneVecs); ++q) {
+    const double* zc = row.zc + q * kPlaneVecs * kLanes;
+    Vec c[kPlaneVecs], sz[kPlaneVecs], sx[kPlaneVecs], sy[kPlaneVecs], s2[kPlaneVecs];
+    for (int v = 0; v < kPlaneVecs; ++v) {
+      c[v] = load(zc + v * kLanes);
+      sz[v] = broadcast(0.0);
+      sx[v] = sz[v];
+      sy[v] = sz[v];
+      s2[v] = sz[v];
+    }
+    int o = 0;
+    for (int di = -w; di <= w; ++di) {
+      for (int dj = -w; dj <= w; ++dj, ++o) {
+        const Vec x = broadcast(dj * res);
+        const Vec y = broadcast(di * res);
+        const double* zn = zc + offsets[o];
+        for (int v = 0; v < kPlaneVecs; ++v) {
+          const Vec d = load(zn + v * kLanes) - c[v];
+          sz[v] += d;
+          sx[v] += x * d;
+          sy[v] += y * d;
+          s2[v] += d * d;
+        }
       }
     }
-  }
-  // Gradient and mean in place of the sums.
-  for (int j = 0; j < n; ++j) {
-    sx[j] = sx[j] / second_moment;
-    sy[j] = sy[j] / second_moment;
-    sz[j] = sz[j] / cells;
-  }
-  for (int di = -w; di <= w; ++di) {
-    for (int dj = -w; dj <= w; ++dj) {
-      const double x = dj * resolution;
-      const double y = di * resolution;
-      const double* __restrict zn = zc + di * row.stride + dj;
-      for (int j = 0; j < n; ++j) {
-        const double e = zn[j] - zc[j] - sx[j] * x - sy[j] * y - sz[j];
-        ss[j] += e * e;
+    double* slope = row.out + idx(Descriptor::kSlope) * row.cols + q * kPlaneVecs * kLanes;
+    double* rms = row.out + idx(Descriptor::kPlaneRms) * row.cols + q * kPlaneVecs * kLanes;
+    const Vec m = broadcast(second_moment);
+    const Vec n = broadcast(cells);
+    const Vec zero = broadcast(0.0);
+    for (int v = 0; v < kPlaneVecs; ++v) {
+      const Vec gx = sx[v] / m;
+      const Vec gy = sy[v] / m;
+      const Vec mean = sz[v] / n;
+      const Vec ss = s2[v] - mean * sz[v] - gx * sx[v] - gy * sy[v];
+      const Vec clamped = ss < zero ? zero : ss;  // NaN passes through
+      const Vec g2 = gx * gx + gy * gy;
+      for (int l = 0; l < kLanes; ++l) {
+        rms[v * kLanes + l] = std::sqrt(clamped[l] / cells);
+        slope[v * kLanes + l] = std::atan(std::sqrt(g2[l]));
       }
     }
-  }
-  double* __restrict slope = row.out[idx(Descriptor::kSlope)];
-  double* __restrict rms = row.out[idx(Descriptor::kPlaneRms)];
-  for (int j = 0; j < n; ++j) {
-    rms[j] = std::sqrt(ss[j] / cells);
-  }
-  for (int j = 0; j < n; ++j) {
-    slope[j] = std::atan(std::sqrt(sx[j] * sx[j] + sy[j] * sy[j]));
   }
 }
 
-// Columns per edge-search chunk: the search stops for a chunk once every
-// cell in it has found an edge nearer than the next distance.
-constexpr int kEdgeChunk = 32;
+// The edge search runs per group of kEdgeVecs vectors, so that a cell with no
+// edge nearby keeps only its own group searching, while the group still has
+// independent vectors to overlap.
+constexpr int kEdgeVecs = 2;
 
 FOOTHOLD_DESCRIPTOR_CLONES
 void edgeRow(const RowContext& row, const DescriptorWorkspace& ws) {
-  const int n = row.cols;
-  double* __restrict dist = row.acc + kDist * n;
-  const double* __restrict zc = row.zc;
+  constexpr int kGroup = kEdgeVecs * kLanes;
   const double none = ws.params_.edge_max_distance;
-  const double t = ws.params_.edge_threshold;
-  for (int j0 = 0; j0 < n; j0 += kEdgeChunk) {
-    const int j1 = std::min(n, j0 + kEdgeChunk);
-    for (int j = j0; j < j1; ++j)
-      dist[j] = none;
-    std::size_t o = 0;
-    for (std::size_t level_end : ws.edge_level_end_) {
-      const double d = ws.edge_[o].distance;
-      for (; o < level_end; ++o) {
-        const double* __restrict zn = zc + ws.edge_[o].di * row.stride + ws.edge_[o].dj;
-        for (int j = j0; j < j1; ++j) {
-          const double candidate = std::fabs(zn[j] - zc[j]) > t ? d : none;
-          dist[j] = candidate < dist[j] ? candidate : dist[j];
+  const Vec none_v = broadcast(none);
+  const Vec t = broadcast(ws.params_.edge_threshold);
+  const std::ptrdiff_t* offsets = ws.edge_offsets_.data();
+  const std::size_t levels = ws.edge_level_end_.size();
+  for (int q = 0; q < row.chunks * (kVecs / kEdgeVecs); ++q) {
+    const double* zc = row.zc + q * kGroup;
+    Vec c[kEdgeVecs], dist[kEdgeVecs];
+    VecMask unknown[kEdgeVecs];
+    for (int v = 0; v < kEdgeVecs; ++v) {
+      c[v] = load(zc + v * kLanes);
+      dist[v] = none_v;
+      unknown[v] = c[v] != c[v];
+    }
+    // A cell whose drop and rise within disc k are both ≤ t has no edge in
+    // that disc: when all cells of the group are so, start beyond it.
+    std::size_t level = 0;
+    for (int k = 2; k >= 0; --k) {
+      const double* drop = row.out + (idx(Descriptor::kDropFoot) + 2 * k) * row.cols + q * kGroup;
+      const double* rise = drop + row.cols;
+      bool quiet = true;
+      for (int v = 0; v < kEdgeVecs; ++v) {
+        quiet = quiet && allSet(~((load(drop + v * kLanes) > t) | (load(rise + v * kLanes) > t)));
+      }
+      if (quiet) {
+        level = ws.edge_start_[static_cast<std::size_t>(k)];
+        break;
+      }
+    }
+    std::size_t o = level == 0 ? 0 : ws.edge_level_end_[level - 1];
+    for (; level < levels; ++level) {
+      const Vec d = broadcast(ws.edge_[o].distance);
+      for (; o < ws.edge_level_end_[level]; ++o) {
+        const double* zn = zc + offsets[o];
+        for (int v = 0; v < kEdgeVecs; ++v) {
+          const Vec candidate = vabs(load(zn + v * kLanes) - c[v]) > t ? d : none_v;
+          dist[v] = candidate < dist[v] ? candidate : dist[v];
         }
       }
       bool done = true;
-      for (int j = j0; j < j1; ++j) {
-        done = done && (dist[j] <= d || zc[j] != zc[j]);
+      for (int v = 0; v < kEdgeVecs; ++v) {
+        done = done && allSet((dist[v] <= d) | unknown[v]);
       }
       if (done) break;
     }
-    double* __restrict out = row.out[idx(Descriptor::kEdgeDistance)];
-    for (int j = j0; j < j1; ++j) {
-      out[j] = dist[j] + (zc[j] - zc[j]);  // NaN when the centre is unknown
+    double* out = row.out + idx(Descriptor::kEdgeDistance) * row.cols + q * kGroup;
+    for (int v = 0; v < kEdgeVecs; ++v) {
+      store(out + v * kLanes, dist[v] + (c[v] - c[v]));  // NaN when the centre is unknown
     }
   }
 }
@@ -410,7 +504,7 @@ DescriptorVector computeDescriptors(const HeightGrid& map, const Grid<double>* c
     const int w = params.plane_half_width;
     const double second_moment = planeSecondMoment(w, res);
     const double cells = static_cast<double>((2 * w + 1) * (2 * w + 1));
-    double sz = 0.0, sx = 0.0, sy = 0.0;
+    double sz = 0.0, sx = 0.0, sy = 0.0, s2 = 0.0;
     for (int di = -w; di <= w; ++di) {
       for (int dj = -w; dj <= w; ++dj) {
         const double x = dj * res;
@@ -419,21 +513,15 @@ DescriptorVector computeDescriptors(const HeightGrid& map, const Grid<double>* c
         sz += d;
         sx += x * d;
         sy += y * d;
+        s2 += d * d;
       }
     }
     const double gx = sx / second_moment;
     const double gy = sy / second_moment;
-    const double c = sz / cells;
-    double ss = 0.0;
-    for (int di = -w; di <= w; ++di) {
-      for (int dj = -w; dj <= w; ++dj) {
-        const double x = dj * res;
-        const double y = di * res;
-        const double e = heightOrNaN(map, i + di, j + dj) - zc - gx * x - gy * y - c;
-        ss += e * e;
-      }
-    }
-    out[idx(Descriptor::kPlaneRms)] = std::sqrt(ss / cells);
+    const double mean = sz / cells;
+    // Σ e² = Σ d² − (the part the plane explains), by the normal equations.
+    const double ss = s2 - mean * sz - gx * sx - gy * sy;
+    out[idx(Descriptor::kPlaneRms)] = std::sqrt((ss < 0.0 ? 0.0 : ss) / cells);
     out[idx(Descriptor::kSlope)] = std::atan(std::sqrt(gx * gx + gy * gy));
   }
 
@@ -473,16 +561,19 @@ void computeDescriptorBlock(const HeightGrid& map, const Grid<double>* certainty
   prepare(ws, params, res);
 
   const int pad = ws.pad_;
-  const int width = cols + 2 * pad;
+  const int chunks = (cols + kChunk - 1) / kChunk;
+  const int padded_cols = chunks * kChunk;
+  const int width = padded_cols + 2 * pad;
   const std::size_t padded_cells =
       static_cast<std::size_t>(rows + 2 * pad) * static_cast<std::size_t>(width);
   if (ws.padded_.size() < padded_cells) ws.padded_.resize(padded_cells);
-  const std::size_t acc_cells = kAccCount * static_cast<std::size_t>(cols);
-  if (ws.accumulators_.size() < acc_cells) ws.accumulators_.resize(acc_cells);
+  const std::size_t row_cells = kCount * static_cast<std::size_t>(padded_cols);
+  if (ws.row_out_.size() < row_cells) ws.row_out_.resize(row_cells);
   out.first = first;
   out.rows = rows;
   out.cols = cols;
   if (out.values.size() != kCount * out.cellCount()) out.values.resize(kCount * out.cellCount());
+  setStride(ws, width);
 
   // The block plus its margin, NaN off the map.
   const GridGeometry& g = map.geometry();
@@ -501,34 +592,34 @@ void computeDescriptorBlock(const HeightGrid& map, const Grid<double>* certainty
     std::fill(dst + hi, dst + width, kNaN);
   }
 
-  const int w = params.plane_half_width;
-  const double second_moment = planeSecondMoment(w, res);
+  const double second_moment = planeSecondMoment(ws.params_.plane_half_width, res);
   const std::size_t cells = out.cellCount();
   for (int r = 0; r < rows; ++r) {
     RowContext row;
     row.zc = ws.padded_.data() + static_cast<std::size_t>(r + pad) * width + pad;
-    row.stride = width;
-    row.cols = cols;
-    row.acc = ws.accumulators_.data();
-    for (std::size_t d = 0; d < kCount; ++d) {
-      row.out[d] = out.values.data() + d * cells + static_cast<std::size_t>(r) * cols;
-    }
-    windowSumsRow(row, kHalfWidth[2]);
+    row.chunks = chunks;
+    row.out = ws.row_out_.data();
+    row.cols = static_cast<std::size_t>(padded_cols);
+    windowSumsRow(row, ws);
     dropRiseRow(row, ws);
-    planeRow(row, w, res, second_moment);
+    planeRow(row, ws, second_moment);
     edgeRow(row, ws);
 
     // Certainty; and every descriptor NaN for cells off the map.
     const int i = first.row + r;
-    double* cert = row.out[idx(Descriptor::kCertainty)];
+    double* cert = row.out + idx(Descriptor::kCertainty) * row.cols;
     for (int c = 0; c < cols; ++c) {
       const int j = first.col + c;
       if (g.contains({i, j})) {
         cert[c] = certaintyAt(certainty, i, j);
       } else {
         for (std::size_t d = 0; d < kCount; ++d)
-          row.out[d][c] = kNaN;
+          row.out[d * row.cols + c] = kNaN;
       }
+    }
+    for (std::size_t d = 0; d < kCount; ++d) {
+      std::copy_n(row.out + d * row.cols, cols,
+                  out.values.data() + d * cells + static_cast<std::size_t>(r) * cols);
     }
   }
 }

@@ -17,6 +17,9 @@ namespace {
 
 constexpr unsigned kSeed = 20100503;
 constexpr double kTol = 1e-12;  // [m] and [rad]
+// The plane's RMS residual comes from the window moments (Σd² minus the part
+// the plane explains), which cancel on a plane: ~1e-11 m of rounding.
+constexpr double kRmsTol = 1e-10;  // [m]
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kRes = 0.005;
 
@@ -101,7 +104,7 @@ TEST(TerrainDescriptorsTest, PlanesOfSeveralSlopes) {
     EXPECT_NEAR(get(v, D::kK2Mean5x5), planeK2(a, b, 2), kTol);
     EXPECT_NEAR(get(v, D::kK2Mean9x9), planeK2(a, b, 4), kTol);
     EXPECT_NEAR(get(v, D::kSlope), std::atan(std::hypot(a, b)), kTol);
-    EXPECT_NEAR(get(v, D::kPlaneRms), 0.0, kTol);
+    EXPECT_NEAR(get(v, D::kPlaneRms), 0.0, kRmsTol);
     // On a plane the drop is the rise (the disc is symmetric).
     EXPECT_NEAR(get(v, D::kDropFoot), planeMaxOverDisc(a, b, 0.008), kTol);
     EXPECT_NEAR(get(v, D::kRiseFoot), planeMaxOverDisc(a, b, 0.008), kTol);

@@ -111,13 +111,19 @@ class DescriptorWorkspace {
   TerrainDescriptorParams params_{};
   double resolution_ = 0.0;
   bool prepared_ = false;
-  int pad_ = 0;                              ///< cells of margin around a block
-  std::array<int, 3> disc_end_{};            ///< disc offsets [0, disc_end_[k]) lie in radius k
-  std::vector<Offset> disc_;                 ///< offsets within 3 cm, by distance
-  std::vector<Offset> edge_;                 ///< offsets within the edge radius, by distance
-  std::vector<std::size_t> edge_level_end_;  ///< ends of groups of equal distance in edge_
-  std::vector<double> padded_;               ///< heights of the block plus margin
-  std::vector<double> accumulators_;         ///< per-row sums
+  int pad_ = 0;                                ///< cells of margin around a block
+  std::array<int, 3> disc_end_{};              ///< disc offsets [0, disc_end_[k]) lie in radius k
+  std::vector<Offset> disc_;                   ///< offsets within 3 cm, by distance
+  std::vector<Offset> edge_;                   ///< offsets within the edge radius, by distance
+  std::vector<std::size_t> edge_level_end_;    ///< ends of groups of equal distance in edge_
+  std::array<std::size_t, 3> edge_start_{};    ///< first edge_ offset beyond disc radius k
+  std::vector<double> padded_;                 ///< heights of the block plus margin
+  std::vector<double> row_out_;                ///< one row of every descriptor, padded
+  std::ptrdiff_t stride_ = 0;                  ///< row stride of padded_ the tables below use
+  std::vector<std::ptrdiff_t> sum_offsets_;    ///< 9 × 9 window-sum offsets, level by level
+  std::vector<std::ptrdiff_t> disc_offsets_;   ///< disc_ as offsets into padded_
+  std::vector<std::ptrdiff_t> edge_offsets_;   ///< edge_ as offsets into padded_
+  std::vector<std::ptrdiff_t> plane_offsets_;  ///< plane window, raster order
 };
 
 /// Descriptors of the block of `rows` × `cols` cells starting at `first`,
