@@ -176,11 +176,36 @@ TEST(TerrainDescriptorsTest, StepOfKnownHeightAtKnownDistance) {
   const DescriptorVector near_top = computeDescriptors(map, nullptr, {20, j0 + 1});
   EXPECT_NEAR(get(near_top, D::kK1Mean3x3), 0.0, kTol);
   EXPECT_NEAR(get(near_top, D::kK1Mean5x5), 5 * h / 24, kTol);
+  // A step of exactly the threshold is no edge (the difference must exceed it).
+  HeightGrid threshold_step = makeMap(41, 41, [](double, double) { return 0.0; });
+  for (int i = 0; i < 41; ++i)
+    for (int j = j0; j < 41; ++j)
+      threshold_step(i, j) = 0.015;
+  EXPECT_EQ(get(computeDescriptors(threshold_step, nullptr, {20, j0 - 1}), D::kEdgeDistance), 0.04);
   // A step below the threshold is no edge.
   HeightGrid low_step = map;
   for (double& z : low_step.values())
     z *= 0.4;  // 1.2 cm
   EXPECT_EQ(get(computeDescriptors(low_step, nullptr, {20, j0 - 1}), D::kEdgeDistance), 0.04);
+}
+
+// 0.009 / 0.003 rounds to 2.9999999999999996: the disc still includes the
+// cells 3 cells away.
+TEST(TerrainDescriptorsTest, RadiusOfAWholeNumberOfCellsIncludesThatDistance) {
+  const double res = 0.003;
+  HeightGrid map = makeMap(
+      21, 21, [](double, double) { return 0.0; }, res);
+  map(10, 13) = 0.01;
+  TerrainDescriptorParams p;
+  p.foot_radius = 0.009;
+  EXPECT_EQ(get(computeDescriptors(map, nullptr, {10, 10}, p), D::kRiseFoot), 0.01);
+  p.foot_radius = 0.0089;
+  EXPECT_EQ(get(computeDescriptors(map, nullptr, {10, 10}, p), D::kRiseFoot), 0.0);
+  DescriptorWorkspace ws;
+  DescriptorBlock block;
+  p.foot_radius = 0.009;
+  computeDescriptorMap(map, nullptr, p, ws, block);
+  EXPECT_EQ(block.at(D::kRiseFoot, 10, 10), 0.01);
 }
 
 TEST(TerrainDescriptorsTest, Bump) {
