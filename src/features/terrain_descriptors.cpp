@@ -442,8 +442,9 @@ void TerrainDescriptorParams::validate() const {
       throw InputError("terrain descriptors: " + what + ", got " + std::to_string(value));
     }
   };
-  check(std::isfinite(foot_radius) && foot_radius > 0.0 && foot_radius <= 0.1,
-        "foot_radius must be in (0, 0.1] m", foot_radius);
+  // The foot disc is the smallest of the three nested discs.
+  check(std::isfinite(foot_radius) && foot_radius > 0.0 && foot_radius <= kMidRadius,
+        "foot_radius must be in (0, 0.015] m", foot_radius);
   check(plane_half_width >= 1 && plane_half_width <= 10, "plane_half_width must be in [1, 10]",
         plane_half_width);
   check(std::isfinite(edge_threshold) && edge_threshold > 0.0 && edge_threshold <= 1.0,

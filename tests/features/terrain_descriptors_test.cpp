@@ -418,7 +418,7 @@ TEST(TerrainDescriptorsTest, ParamsValidation) {
   const std::vector<TerrainDescriptorParams> invalid = {
       bad([](auto& p) { p.foot_radius = 0.0; }),
       bad([](auto& p) { p.foot_radius = -0.001; }),
-      bad([](auto& p) { p.foot_radius = 0.2; }),
+      bad([](auto& p) { p.foot_radius = 0.016; }),
       bad([](auto& p) { p.foot_radius = kNaN; }),
       bad([](auto& p) { p.plane_half_width = 0; }),
       bad([](auto& p) { p.plane_half_width = 11; }),

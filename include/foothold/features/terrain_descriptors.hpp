@@ -59,7 +59,7 @@ using DescriptorVector = std::array<double, kDescriptorCount>;
 /// Parameters of the descriptors (the defaults suit 5 mm cells and the
 /// simulated hexapod's foot).
 struct TerrainDescriptorParams {
-  double foot_radius = 0.008;       ///< radius of the first drop/rise disc [m], (0, 0.1]
+  double foot_radius = 0.008;       ///< radius of the first drop/rise disc [m], (0, 0.015]
   int plane_half_width = 2;         ///< plane fit over (2w+1)² cells, w in [1, 10]
   double edge_threshold = 0.015;    ///< height difference that makes an edge [m], (0, 1]
   double edge_max_distance = 0.04;  ///< edge search radius, reported when no edge [m], (0, 0.2]
@@ -106,17 +106,17 @@ class DescriptorWorkspace {
   struct Offset {
     int di = 0;
     int dj = 0;
-    double distance = 0.0;  ///< [m]
+    double distance = 0.0;  ///< [m] in edge_; di² + dj² [cells²] in disc_
   };
   TerrainDescriptorParams params_{};
   double resolution_ = 0.0;
   bool prepared_ = false;
-  int pad_ = 0;                                ///< cells of margin around a block
-  std::array<int, 3> disc_end_{};              ///< disc offsets [0, disc_end_[k]) lie in radius k
-  std::vector<Offset> disc_;                   ///< offsets within 3 cm, by distance
-  std::vector<Offset> edge_;                   ///< offsets within the edge radius, by distance
+  int pad_ = 0;                    ///< cells of margin around a block
+  std::array<int, 3> disc_end_{};  ///< disc offsets [0, disc_end_[k]) lie in radius k
+  std::vector<Offset> disc_;       ///< offsets within 3 cm (the largest disc), by distance
+  std::vector<Offset> edge_;       ///< offsets within the edge radius, by distance
   std::vector<std::size_t> edge_level_end_;    ///< ends of groups of equal distance in edge_
-  std::array<std::size_t, 3> edge_start_{};    ///< first edge_ offset beyond disc radius k
+  std::array<std::size_t, 3> edge_start_{};    ///< first level of edge_ beyond disc radius k
   std::vector<double> padded_;                 ///< heights of the block plus margin
   std::vector<double> row_out_;                ///< one row of every descriptor, padded
   std::ptrdiff_t stride_ = 0;                  ///< row stride of padded_ the tables below use
