@@ -1,5 +1,6 @@
 #include "foothold/control/foothold_provider.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "foothold/robot/leg_kinematics.hpp"
@@ -13,14 +14,16 @@ bool isFootholdReachableForRequest(const HexapodModel& model, const FootholdRequ
          isFootholdReachable(model, request.leg, request.trunk_at_lift_off, foothold);
 }
 
-bool hasFootSupport(const HeightGrid& map, const Eigen::Vector3d& foothold, double radius,
-                    double drop) noexcept {
+bool hasFootSupport(const HeightGrid& map, const Eigen::Vector3d& foothold, double edge_radius,
+                    double wall_radius, double drop) noexcept {
+  const double radius = std::max(edge_radius, wall_radius);
   if (!(radius > 0.0)) return true;
   const GridGeometry& g = map.geometry();
   const auto centre = cellContaining(g, foothold.head<2>());
   if (!centre) return true;
   const int reach = static_cast<int>(std::floor(radius / g.resolution + 1e-9));
-  const double r2 = radius * radius + 1e-12;
+  const double edge_r2 = edge_radius > 0.0 ? edge_radius * edge_radius + 1e-12 : -1.0;
+  const double wall_r2 = wall_radius > 0.0 ? wall_radius * wall_radius + 1e-12 : -1.0;
   const double lowest = foothold.z() - drop;
   const double highest = foothold.z() + drop;
   for (int di = -reach; di <= reach; ++di) {
@@ -30,9 +33,10 @@ bool hasFootSupport(const HeightGrid& map, const Eigen::Vector3d& foothold, doub
       const int j = centre->col + dj;
       if (j < 0 || j >= g.cols) continue;
       const double dx = dj * g.resolution, dy = di * g.resolution;
-      if (dx * dx + dy * dy > r2) continue;
-      const double z = map(i, j);
-      if (z < lowest || z > highest) return false;  // NaN (unknown) compares false
+      const double d2 = dx * dx + dy * dy;
+      const double z = map(i, j);  // NaN (unknown) fails neither test
+      if (d2 <= edge_r2 && z < lowest) return false;
+      if (d2 <= wall_r2 && z > highest) return false;
     }
   }
   return true;

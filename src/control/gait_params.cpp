@@ -59,6 +59,7 @@ void GaitParams::validate() const {
   requireRange(adjust_speed, 0.0, 2.0, true, "adjust_speed");
   requireRange(adjust_clearance, 0.0, 0.05, false, "adjust_clearance");
   requireRange(swing_margin, 0.0, 0.1, false, "swing_margin");
+  requireRange(swing_end_radius, 0.0, 0.05, false, "swing_end_radius");
   requireRange(trunk_terrain_clearance, 0.0, 0.1, false, "trunk_terrain_clearance");
   requireRange(trunk_support_clearance, 0.0, 0.1, false, "trunk_support_clearance");
   requireRange(foot_support_radius, 0.0, 0.1, false, "foot_support_radius");
@@ -101,6 +102,7 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
       {"adjust_speed", &p.adjust_speed, 1.0},
       {"adjust_clearance", &p.adjust_clearance, 1.0},
       {"swing_margin", &p.swing_margin, 1.0},
+      {"swing_end_radius", &p.swing_end_radius, 1.0},
       {"trunk_terrain_clearance", &p.trunk_terrain_clearance, 1.0},
       {"trunk_support_clearance", &p.trunk_support_clearance, 1.0},
       {"foot_support_radius", &p.foot_support_radius, 1.0},

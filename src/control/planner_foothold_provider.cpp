@@ -24,7 +24,8 @@ ProvidedFoothold PlannerFootholdProvider::choose(const FootholdRequest& request)
   const ReachabilityPredicate reachable = [&model, &request,
                                            &map](const Eigen::Vector3d& foothold) {
     return isFootholdReachableForRequest(model, request, foothold) &&
-           hasFootSupport(map, foothold, request.support_radius, request.support_drop);
+           hasFootSupport(map, foothold, request.support_radius, request.wall_radius,
+                          request.support_drop);
   };
   const FootholdQuery query{.map = *map_,
                             .nominal_xy = request.nominal_xy,

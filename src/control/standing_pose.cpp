@@ -129,6 +129,7 @@ Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
     request.touchdown_direction = Eigen::Vector3d(
         std::cos(angle) * std::cos(yaw), std::cos(angle) * std::sin(yaw), -std::sin(angle));
     request.support_radius = support_radius;
+    request.wall_radius = gait.foot_support_radius;
     request.support_drop = gait.foot_support_drop;
     request.trunk_at_touchdown = poseAt(z);
     request.trunk_at_lift_off = request.trunk_at_touchdown;

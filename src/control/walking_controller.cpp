@@ -315,6 +315,18 @@ void WalkingController::beginHalfCycle(const RobotSensors& sensors) {
       leg.apex = std::max(std::max(leg.from.z(), leg.to.z()) + 0.5 * gait_.step_height,
                           clearanceAlong(leg.from, leg.to, radius + gait_.swing_margin));
     } else if (gait_.swing_over_mapped_terrain) {
+      if (gait_.swing_end_radius > 0.0) {
+        // The foothold chosen at the end of the swing may lie on the stone
+        // beside a nominal point in a gap: end the swing above both. Only
+        // where the terrain around is a step higher (a gap or a hole; on
+        // rough ground the paper's swing is kept).
+        const double around =
+            highestTerrainWithin(leg.to.head<2>(), radius + gait_.swing_end_radius);
+        if (around > leg.choice.position.z() + gait_.foot_support_drop) {
+          leg.to.z() = std::max(leg.to.z(), around + radius + gait_.swing_margin);
+          leg.apex = std::max(leg.from.z(), leg.to.z()) + gait_.step_height;
+        }
+      }
       leg.apex = std::max(leg.apex, clearanceAlong(leg.from, leg.to, radius + gait_.swing_margin));
     }
     leg.move_start = t;
@@ -354,6 +366,22 @@ double WalkingController::clearanceAlong(const Eigen::Vector3d& from, const Eige
     }
   }
   return std::isfinite(highest) ? highest + margin : -std::numeric_limits<double>::infinity();
+}
+
+double WalkingController::highestTerrainWithin(const Eigen::Vector2d& xy, double radius) const {
+  // Sampled every 2.5 mm, half the finest map resolution foothold uses.
+  constexpr double kSpacing = 0.0025;
+  const int n = static_cast<int>(std::floor(radius / kSpacing + 1e-9));
+  double highest = -std::numeric_limits<double>::infinity();
+  for (int i = -n; i <= n; ++i) {
+    for (int j = -n; j <= n; ++j) {
+      const Eigen::Vector2d d(i * kSpacing, j * kSpacing);
+      if (d.squaredNorm() > radius * radius + 1e-12) continue;
+      const double z = provider_->terrainHeight(xy + d);
+      if (std::isfinite(z)) highest = std::max(highest, z);
+    }
+  }
+  return highest;
 }
 
 void WalkingController::chooseFootholds(const std::array<int, 3>& group) {
@@ -427,6 +455,9 @@ void WalkingController::chooseFootholds(const std::array<int, 3>& group) {
           FootholdRequest request = requestFor(group[i], h);
           request.lowest_height = lowestFor(i, answers);
           request.support_radius = radius;
+          // Only the edge disc shrinks: a wall, or the sides of a gap or pit
+          // (whose floor a small disc would accept), always counts at full size.
+          request.wall_radius = gait_.foot_support_radius;
           request.support_drop = gait_.foot_support_drop;
           answers[i] = provider_->choose(request);
           all = all && answers[i].found;

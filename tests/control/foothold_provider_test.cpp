@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <numbers>
 
 #include "foothold/control/planner_foothold_provider.hpp"
@@ -124,6 +126,86 @@ TEST(PlannerFootholdProviderTest, RejectsLayersOfAnotherGeometry) {
   const Grid<double> certainty(other, 5.0);
   NominalPlanner planner;
   EXPECT_THROW(PlannerFootholdProvider(model, planner, grid, &certainty), InputError);
+}
+
+// plane(0) (5 mm cells, cell (i, j) at (j, i) * 5 mm) with the cells
+// `lower` names 5 cm down (gaps, edges).
+HeightGrid gridWithDrops(const std::function<bool(int, int)>& lower) {
+  HeightGrid grid = plane(0.0);
+  for (int i = 0; i < grid.geometry().rows; ++i) {
+    for (int j = 0; j < grid.geometry().cols; ++j) {
+      if (lower(i, j)) grid(i, j) = -0.05;
+    }
+  }
+  return grid;
+}
+
+TEST(FootSupportTest, AnEdgeCountsWithinTheEdgeRadiusOnly) {
+  // Ground drops 5 cm from column 24 on: the edge cell centre is 4 cells
+  // (2 cm) from the foothold's cell at column 20.
+  const HeightGrid grid = gridWithDrops([](int, int j) { return j >= 24; });
+  const Eigen::Vector3d foothold(20 * 0.005, 20 * 0.005, 0.0);
+  EXPECT_TRUE(hasFootSupport(grid, foothold, 0.0195, 0.0, 0.015));
+  EXPECT_FALSE(hasFootSupport(grid, foothold, 0.0200, 0.0, 0.015));
+  // A wall radius does not see cells below the foothold.
+  EXPECT_TRUE(hasFootSupport(grid, foothold, 0.0195, 0.05, 0.015));
+  // A drop smaller than `drop` is support.
+  EXPECT_TRUE(hasFootSupport(grid, foothold, 0.05, 0.05, 0.06));
+  EXPECT_TRUE(hasFootSupport(grid, foothold, 0.0, 0.0, 0.015));  // both tests off
+}
+
+TEST(FootSupportTest, TheSidesOfAGapCountWithinTheWallRadius) {
+  // A gap floor five cells (2.5 cm) wide, columns 18..22, between ground
+  // 5 cm higher: its centre has the sides 1.5 cm away.
+  const HeightGrid grid = gridWithDrops([](int, int j) { return j >= 18 && j <= 22; });
+  const Eigen::Vector3d floor(20 * 0.005, 20 * 0.005, -0.05);
+  // An edge disc the size of the foot finds no lower cell: the floor looks
+  // like support...
+  EXPECT_TRUE(hasFootSupport(grid, floor, 0.012, 0.012, 0.015));
+  EXPECT_TRUE(hasFootSupport(grid, floor, 0.012, 0.0145, 0.015));
+  // ...until the higher cells count within the full radius.
+  EXPECT_FALSE(hasFootSupport(grid, floor, 0.012, 0.015, 0.015));
+  EXPECT_FALSE(hasFootSupport(grid, floor, 0.012, 0.022, 0.015));
+}
+
+TEST(FootSupportTest, UnknownCellsAndTheMapBorderAreNotEvidence) {
+  HeightGrid grid = gridWithDrops([](int, int) { return false; });
+  grid(20, 22) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(hasFootSupport(grid, Eigen::Vector3d(0.1, 0.1, 0.0), 0.022, 0.022, 0.015));
+  EXPECT_TRUE(hasFootSupport(grid, Eigen::Vector3d(0.0, 0.0, 0.0), 0.022, 0.022, 0.015));
+  // A foothold off the map has nothing to test.
+  EXPECT_TRUE(hasFootSupport(grid, Eigen::Vector3d(5.0, 5.0, 0.0), 0.022, 0.022, 0.015));
+}
+
+TEST(PlannerFootholdProviderTest, TheSupportTestRejectsAGapFloor) {
+  const HexapodModel model;
+  // Flat ground at 0 with a 2.5 cm wide, 2.5 cm deep trench along y through the
+  // nominal foothold; the nominal planner takes the cell there.
+  FootholdRequest r = request(model, 0.0);
+  const double trench_x = r.nominal_xy.x();
+  HeightGrid grid = plane(0.0);
+  for (int i = 0; i < grid.geometry().rows; ++i) {
+    for (int j = 0; j < grid.geometry().cols; ++j) {
+      if (std::abs(j * grid.geometry().resolution - trench_x) < 0.0125) grid(i, j) = -0.025;
+    }
+  }
+  // Random footholds in the window: how many land on the trench's floor.
+  auto floorChoices = [&](double wall_radius) {
+    RandomPlanner planner(RandomPlannerParams{}, 7);
+    PlannerFootholdProvider adapter(model, planner, grid);
+    r.support_drop = 0.015;
+    r.support_radius = 0.012;
+    r.wall_radius = wall_radius;
+    int on_floor = 0;
+    for (int k = 0; k < 200; ++k) {
+      const ProvidedFoothold answer = adapter.choose(r);
+      EXPECT_TRUE(answer.found);
+      if (answer.found && answer.position.z() < -0.01) ++on_floor;
+    }
+    return on_floor;
+  };
+  EXPECT_GT(floorChoices(0.012), 10);  // the edge disc alone accepts the floor
+  EXPECT_EQ(floorChoices(0.022), 0);
 }
 
 }  // namespace

@@ -31,8 +31,13 @@ TEST(GaitParamsTest, ShippedConfigHoldsTheDefaults) {
   EXPECT_DOUBLE_EQ(p.adjust_speed, d.adjust_speed);
   EXPECT_DOUBLE_EQ(p.adjust_clearance, d.adjust_clearance);
   EXPECT_DOUBLE_EQ(p.swing_margin, d.swing_margin);
+  EXPECT_EQ(p.swing_over_mapped_terrain, d.swing_over_mapped_terrain);
+  EXPECT_DOUBLE_EQ(p.swing_end_radius, d.swing_end_radius);
   EXPECT_EQ(p.select_at, d.select_at);
   EXPECT_DOUBLE_EQ(p.trunk_terrain_clearance, d.trunk_terrain_clearance);
+  EXPECT_DOUBLE_EQ(p.trunk_support_clearance, d.trunk_support_clearance);
+  EXPECT_DOUBLE_EQ(p.foot_support_radius, d.foot_support_radius);
+  EXPECT_DOUBLE_EQ(p.foot_support_drop, d.foot_support_drop);
   EXPECT_DOUBLE_EQ(p.height_rate, d.height_rate);
   EXPECT_DOUBLE_EQ(p.height_search_step, d.height_search_step);
   EXPECT_DOUBLE_EQ(p.levelling_gain, d.levelling_gain);
@@ -42,7 +47,9 @@ TEST(GaitParamsTest, ShippedConfigHoldsTheDefaults) {
 
 TEST(GaitParamsTest, ParsesValuesAndConvertsDegrees) {
   const GaitParams p = parseGaitParams(
-      "step_length: 0.05\nturn_step_deg: 10\ntrunk_height: 0.05\nselect_at: before-swing\n");
+      "step_length: 0.05\nturn_step_deg: 10\ntrunk_height: 0.05\nselect_at: before-swing\n"
+      "swing_end_radius: 0\n");
+  EXPECT_DOUBLE_EQ(p.swing_end_radius, 0.0);
   EXPECT_DOUBLE_EQ(p.step_length, 0.05);
   EXPECT_NEAR(p.turn_step, 10.0 * std::numbers::pi / 180.0, 1e-15);
   ASSERT_TRUE(p.trunk_height.has_value());
@@ -68,6 +75,8 @@ TEST(GaitParamsTest, RejectsBadInputNamingTheKey) {
   expectError("cycle_time: 0\n", "cycle_time");
   expectError("touchdown_angle_deg: 95\n", "touchdown_angle_deg");
   expectError("select_at: sometime\n", "select_at");
+  expectError("swing_end_radius: 0.06\n", "swing_end_radius");
+  expectError("swing_end_radius: -0.001\n", "swing_end_radius");
   expectError("[1, 2]\n", "mapping");
   expectError("step_length: [0.1]\n", "step_length");
 }

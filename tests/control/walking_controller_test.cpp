@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
@@ -79,7 +81,9 @@ struct WalkLog {
 // Runs the controller on a kinematic robot standing at (0.5, 0.5), facing +x.
 WalkLog walk(const HexapodModel& model, const GaitParams& gait, const std::vector<BodyStep>& plan,
              TestProvider& provider, const Ground& ground,
-             const std::function<void(const RobotSensors&)>& watch = {}) {
+             const std::function<void(const RobotSensors&)>& watch = {},
+             const std::function<void(const RobotSensors&, const WalkingController&)>&
+                 watch_controller = {}) {
   KinematicRobot robot(model, ground);
   const StandingPose start = standingPose(model, ground, {0.5, 0.5}, 0.0, 0.04, 0.0);
   WalkLog log;
@@ -95,6 +99,7 @@ WalkLog walk(const HexapodModel& model, const GaitParams& gait, const std::vecto
     robot.step(*controller, command);
     log.max_trunk_z = std::max(log.max_trunk_z, controller->commandedTrunkPose().translation().z());
     if (watch) watch(robot.sensors());
+    if (watch_controller) watch_controller(robot.sensors(), *controller);
   }
   log.finished = controller->finished();
   log.time = robot.sensors().time;
@@ -334,6 +339,68 @@ TEST(WalkingControllerTest, BeforeSwingTimingSearchesFirstAndClearsTheMappedTerr
   EXPECT_NEAR(provider.request_times.front(), gait.stand_time, 0.005);
   // Feet crossing the ridge pass above it with the foot sphere.
   EXPECT_GT(max_z, 0.015 + model.leg().foot.radius);
+}
+
+// Stepping stones 4 cm square, 2.5 cm gaps 5 cm deep, the grid aligned so
+// that nominal footholds fall both on stones and in gaps.
+double steppingStones(const Eigen::Vector2d& xy) {
+  constexpr double kPitch = 0.065;
+  constexpr double kStone = 0.04;
+  const double u = std::fmod(xy.x() + 10.0 * kPitch, kPitch);
+  const double v = std::fmod(xy.y() + 10.0 * kPitch, kPitch);
+  return u < kStone && v < kStone ? 0.0 : -0.05;
+}
+
+// Height of the end of every nominal swing above the highest mapped
+// terrain within `radius` of it, less the foot radius: the smallest over a
+// walk over stepping stones.
+double lowestSwingEndClearance(const GaitParams& gait, double radius) {
+  const HexapodModel model;
+  TestProvider provider(model, steppingStones);
+  provider.map_height = steppingStones;
+  std::array<LegPhase, kLegCount> phase{};
+  phase.fill(LegPhase::kStance);
+  double lowest = std::numeric_limits<double>::infinity();
+  int swing_ends = 0;
+  const WalkLog log =
+      walk(model, gait, forward(0.16, gait), provider, steppingStones, {},
+           [&](const RobotSensors& s, const WalkingController& c) {
+             for (int l = 0; l < kLegCount; ++l) {
+               const auto ls = static_cast<std::size_t>(l);
+               const LegPhase now = c.legPhase(l);
+               if (phase[ls] == LegPhase::kSwing && now != LegPhase::kSwing) {
+                 const Eigen::Vector3d& foot = s.foot_position[ls];
+                 double highest = -std::numeric_limits<double>::infinity();
+                 for (double dx = -radius; dx <= radius + 1e-9; dx += 0.001) {
+                   for (double dy = -radius; dy <= radius + 1e-9; dy += 0.001) {
+                     if (dx * dx + dy * dy <= radius * radius)
+                       highest = std::max(highest,
+                                          steppingStones(foot.head<2>() + Eigen::Vector2d(dx, dy)));
+                   }
+                 }
+                 lowest = std::min(lowest, foot.z() - model.leg().foot.radius - highest);
+                 ++swing_ends;
+               }
+               phase[ls] = now;
+             }
+           });
+  EXPECT_TRUE(log.finished);
+  EXPECT_GE(swing_ends, 18);
+  return lowest;
+}
+
+TEST(WalkingControllerTest, EndOfSwingEndsAboveTheMappedTerrainAroundItsEnd) {
+  GaitParams gait;
+  gait.select_at = FootholdTiming::kEndOfSwing;
+  ASSERT_TRUE(gait.swing_over_mapped_terrain);
+  const double radius = 0.008 + gait.swing_end_radius;
+  // The swing ends above every stone within the radius, by the swing
+  // margin (less the 5 mm of the sampled map and the approach's slant).
+  EXPECT_GT(lowestSwingEndClearance(gait, radius), 0.0);
+  // The paper's end height: some nominal footholds are in gaps, and the
+  // swing ends in them, below the stones beside it.
+  gait.swing_end_radius = 0.0;
+  EXPECT_LT(lowestSwingEndClearance(gait, radius), -0.02);
 }
 
 TEST(WalkingControllerTest, OptionallyKeepsTheTrunkClearOfTheTerrainUnderIt) {

@@ -38,10 +38,13 @@ struct FootholdRequest {
   /// trunk clear of the terrain under it (−infinity: no bound).
   double lowest_height = -std::numeric_limits<double>::infinity();
   /// The support a foot needs: no known map cell within support_radius [m]
-  /// of the foothold may lie more than support_drop [m] below or above it
-  /// (the foot would slide off an edge with the few millimetres every stance
-  /// slips, or stand wedged at the foot of a wall). 0 = no support test.
+  /// of the foothold may lie more than support_drop [m] below it (the foot
+  /// would slide off an edge with the few millimetres every stance slips),
+  /// and none within wall_radius [m] more than support_drop above it (it
+  /// would stand wedged at the foot of a wall, or on the floor of a gap or a
+  /// pit its leg can only enter steeply). 0 = no such test.
   double support_radius = 0.0;
+  double wall_radius = 0.0;
   double support_drop = std::numeric_limits<double>::infinity();
 };
 
@@ -78,10 +81,13 @@ class FootholdProvider {
                                                  const FootholdRequest& request,
                                                  const Eigen::Vector3d& foothold);
 
-/// True when no known cell of `map` within `radius` [m] of the foothold's
-/// (x, y) lies more than `drop` [m] below or above its height (radius ≤ 0: true).
+/// True when no known cell of `map` within `edge_radius` [m] of the
+/// foothold's (x, y) lies more than `drop` [m] below its height (an edge the
+/// foot could slide over), and none within `wall_radius` lies more than
+/// `drop` above it (a wall the foot would wedge against, or the sides of a
+/// gap or pit). A radius ≤ 0 turns its test off.
 [[nodiscard]] bool hasFootSupport(const HeightGrid& map, const Eigen::Vector3d& foothold,
-                                  double radius, double drop) noexcept;
+                                  double edge_radius, double wall_radius, double drop) noexcept;
 
 /// The nominal foothold on a height grid: the cell containing the nominal
 /// point, accepted when its height is known and it is reachable. Holds

@@ -76,6 +76,13 @@ struct GaitParams {
   /// swing height is fixed: on stones taller than step_height the swing foot
   /// then catches a stone's side and the stance feet slide).
   bool swing_over_mapped_terrain = true;
+  /// End-of-swing timing with swing_over_mapped_terrain: the swing ends
+  /// swing_margin above the highest mapped terrain within the foot's radius
+  /// plus this of its end point, not at the nominal foothold's own height
+  /// (the paper's). A nominal foothold in a gap then no longer draws the
+  /// descending foot into the stone beside it before the foothold is chosen
+  /// [m], [0, 0.05]; 0 = the paper's end height.
+  double swing_end_radius = 0.01;
   FootholdTiming select_at = FootholdTiming::kEndOfSwing;
 
   /// When > 0, the trunk's underside is also kept at least this far above
@@ -98,8 +105,10 @@ struct GaitParams {
   /// foot_support_drop. A foot slips a few millimetres in every stance; at a
   /// stone's edge that takes it over the edge, at the foot of a wall it
   /// wedges. The default radius is the foot's (8 mm) plus 14 mm; when no
-  /// foothold has that much support the search tries smaller discs
-  /// (footSupportRadii) before the step counts as not achievable. The test
+  /// foothold has that much support the search tries smaller discs for the
+  /// lower cells (footSupportRadii) before the step counts as not
+  /// achievable; higher cells are always tested within the full radius, so a
+  /// small disc never accepts the floor of a gap or pit. The test
   /// acts through the planner's reachability test, so every planner honours
   /// it [m], radius [0, 0.1] (0 = off), drop (0, 1].
   double foot_support_radius = 0.022;

@@ -176,6 +176,7 @@ class WalkingController {
   [[nodiscard]] double terrainUnderTrunk(const Eigen::Vector2d& xy, double yaw) const;
   [[nodiscard]] double clearanceAlong(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                                       double margin) const;
+  [[nodiscard]] double highestTerrainWithin(const Eigen::Vector2d& xy, double radius) const;
   [[nodiscard]] Eigen::Isometry3d poseAt(const Eigen::Vector2d& xy, double yaw, double z) const;
   [[nodiscard]] double supportHeight() const noexcept;
   void composeCommandedPose();
