@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "foothold/features/terrain_coefficients.hpp"
+#include "foothold/features/terrain_descriptors.hpp"
 
 namespace foothold {
 namespace {
@@ -180,6 +181,69 @@ TEST_F(FeaturesCommandTest, BadInputExitsWithCode2AndWritesNothing) {
       << output;
   EXPECT_EQ(run("features --foot-dir 0,0,-1" + common, output), 2);  // --map missing
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(FeaturesCommandTest, DescriptorsAddNamedColumnsThatMatchTheLibrary) {
+  const std::string csv = mapCsv();
+  const fs::path map = write("map.csv", csv);
+  std::string certainty_csv;
+  for (int i = 0; i < kRows; ++i) {
+    for (int j = 0; j < kCols; ++j) {
+      if (j > 0) certainty_csv += ',';
+      certainty_csv += std::to_string(i + j);
+    }
+    certainty_csv += '\n';
+  }
+  const fs::path certainty_file = write("certainty.csv", certainty_csv);
+  const fs::path out = dir_ / "features.csv";
+  std::string output;
+  ASSERT_EQ(run("features --map \"" + map.string() +
+                    "\" --resolution 0.01 --origin 0.1,-0.2 --foot-dir 0,0,-1 --nominal 0,0 "
+                    "--descriptors --certainty \"" +
+                    certainty_file.string() + "\" --out \"" + out.string() + "\"",
+                output),
+            0)
+      << output;
+
+  const HeightGrid expected = expectedMap(csv, {0.1, -0.2});
+  Grid<double> certainty(expected.geometry());
+  for (int i = 0; i < kRows; ++i)
+    for (int j = 0; j < kCols; ++j)
+      certainty(i, j) = i + j;
+  DescriptorWorkspace workspace;
+  DescriptorBlock d;
+  computeDescriptorMap(expected, &certainty, {}, workspace, d);
+
+  const auto rows = readCsv(out);
+  ASSERT_EQ(rows.size(), 1u + kRows * kCols);
+  ASSERT_EQ(rows[0].size(), 9u + kDescriptorCount);
+  for (std::size_t n = 0; n < kDescriptorCount; ++n)
+    EXPECT_EQ(rows[0][9 + n], descriptorNames()[n]);
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    ASSERT_EQ(rows[r].size(), 9u + kDescriptorCount) << "line " << r;
+    const int i = std::stoi(rows[r][0]), j = std::stoi(rows[r][1]);
+    for (std::size_t n = 0; n < kDescriptorCount; ++n) {
+      const double want = d.at(static_cast<Descriptor>(n), i, j);
+      if (std::isnan(want)) {
+        EXPECT_EQ(rows[r][9 + n], "nan") << "cell " << i << "," << j << " " << rows[0][9 + n];
+      } else {
+        EXPECT_EQ(number(rows[r][9 + n]), want)
+            << "cell " << i << "," << j << " " << rows[0][9 + n];
+      }
+    }
+  }
+  // Without --descriptors the table keeps its nine columns, and --certainty alone is refused.
+  ASSERT_EQ(run("features --map \"" + map.string() + "\" --foot-dir 0,0,-1 --nominal 0,0 --out \"" +
+                    out.string() + "\"",
+                output),
+            0);
+  EXPECT_EQ(readCsv(out)[0].size(), 9u);
+  EXPECT_EQ(
+      run("features --map \"" + map.string() + "\" --foot-dir 0,0,-1 --nominal 0,0 --certainty \"" +
+              certainty_file.string() + "\" --out \"" + out.string() + "\"",
+          output),
+      2)
+      << output;
 }
 
 TEST_F(FeaturesCommandTest, HelpStatesUnits) {

@@ -1,6 +1,7 @@
 // `foothold features`: the terrain coefficients K1..K4 of every cell of a
 // height map for one foot motion and nominal foothold, as a CSV table, plus a
-// short summary on stdout. See docs/features.md.
+// short summary on stdout; with --descriptors also the terrain descriptors.
+// See docs/features.md.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -14,12 +15,14 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
+#include "foothold/features/terrain_descriptors.hpp"
 #include "foothold/grid/map_io.hpp"
 
 namespace foothold::cli {
@@ -32,6 +35,8 @@ struct FeaturesOptions {
   std::string foot_dir;
   std::string nominal;
   std::string out;
+  bool descriptors = false;
+  std::string certainty;
   CLI::Option* resolution_option = nullptr;
   CLI::Option* origin_option = nullptr;
 };
@@ -87,15 +92,45 @@ void runFeatures(const FeaturesOptions& o) {
   }
   const Eigen::Vector2d nominal = parseVector2(o.nominal, "--nominal");
 
+  if (!o.certainty.empty() && !o.descriptors) {
+    throw InputError("--certainty: only used with --descriptors");
+  }
   const HeightGrid map = loadHeightGrid(o.map, load);
   CoefficientMaps k;
   computeMapCoefficients(map, foot_direction, nominal, k);
+
+  Grid<double> certainty;
+  if (!o.certainty.empty()) {
+    // The certainty grid lies on the map's cells whatever its sidecar says.
+    MapLoadOptions same;
+    same.resolution = map.resolution();
+    same.origin = map.geometry().origin;
+    certainty = loadHeightGrid(o.certainty, same);
+    if (!certainty.geometry().sameAs(map.geometry())) {
+      throw InputError(fmt::format("--certainty: {} has {} x {} cells, the map {} x {}",
+                                   o.certainty, certainty.rows(), certainty.cols(), map.rows(),
+                                   map.cols()));
+    }
+  }
+  DescriptorBlock descriptors;
+  if (o.descriptors) {
+    DescriptorWorkspace workspace;
+    computeDescriptorMap(map, o.certainty.empty() ? nullptr : &certainty, {}, workspace,
+                         descriptors);
+  }
 
   const GridGeometry& g = map.geometry();
   std::array<Range, 4> ranges;
   std::size_t all_defined = 0;
   writeFileAtomically(o.out, [&](std::ostream& os) {
-    std::string text = "i,j,x,y,z,K1,K2,K3,K4\n";
+    std::string text = "i,j,x,y,z,K1,K2,K3,K4";
+    if (o.descriptors) {
+      for (std::string_view name : descriptorNames()) {
+        text += ',';
+        text += name;
+      }
+    }
+    text += '\n';
     constexpr std::size_t kFlushBytes = 1 << 20;
     for (int i = 0; i < g.rows; ++i) {
       for (int j = 0; j < g.cols; ++j) {
@@ -114,6 +149,12 @@ void runFeatures(const FeaturesOptions& o) {
           appendNumber(text, values[n]);
           ranges[n].add(values[n]);
           defined = defined && !std::isnan(values[n]);
+        }
+        if (o.descriptors) {
+          for (std::size_t d = 0; d < kDescriptorCount; ++d) {
+            text += ',';
+            appendNumber(text, descriptors.at(static_cast<Descriptor>(d), i, j));
+          }
         }
         text += '\n';
         if (defined) ++all_defined;
@@ -169,6 +210,12 @@ void addFeaturesCommand(CLI::App& app) {
                   "Output CSV file, written atomically (header i,j,x,y,z,K1,K2,K3,K4; x, y, z, "
                   "K1, K2, K4 in m, K3 in rad).")
       ->required();
+  sub->add_flag("--descriptors", options->descriptors,
+                "Also write the terrain descriptors (k1_3x3, ..., certainty; docs/features.md "
+                "\"Descriptors\") as further columns, with their default parameters.");
+  sub->add_option("--certainty", options->certainty,
+                  "Certainty grid (CSV/PNG of the map's shape) for the certainty descriptor "
+                  "(default: none, certainty 0); only with --descriptors.");
   sub->callback([options] { runFeatures(*options); });
 }
 
