@@ -11,6 +11,7 @@
 #include <string>
 
 #include "foothold/core/error.hpp"
+#include "foothold/features/terrain_coefficients.hpp"
 
 namespace foothold {
 namespace {
@@ -406,6 +407,26 @@ TEST(TerrainDescriptorsTest, EdgeDistanceMatchesABruteForceSearch) {
     }
   }
   EXPECT_GT(found, 1000);  // the map has edges
+}
+
+// The 3 × 3 means are K1/8 and K2/8, up to the rounding of another summation order.
+TEST(TerrainDescriptorsTest, ThreeByThreeMeansAreAnEighthOfK1AndK2) {
+  std::mt19937 rng(kSeed + 3);
+  const HeightGrid map = randomMap(30, 30, rng, 0.03);
+  int compared = 0;
+  for (int i = 0; i < map.rows(); ++i) {
+    for (int j = 0; j < map.cols(); ++j) {
+      const DescriptorVector v = computeDescriptors(map, nullptr, {i, j});
+      const double k1 = coefficientK1(map, {i, j}), k2 = coefficientK2(map, {i, j});
+      ASSERT_EQ(std::isnan(k1), std::isnan(get(v, D::kK1Mean3x3))) << i << "," << j;
+      ASSERT_EQ(std::isnan(k2), std::isnan(get(v, D::kK2Mean3x3))) << i << "," << j;
+      if (std::isnan(k1)) continue;
+      EXPECT_NEAR(8.0 * get(v, D::kK1Mean3x3), k1, 1e-15) << i << "," << j;
+      EXPECT_NEAR(8.0 * get(v, D::kK2Mean3x3), k2, 1e-15) << i << "," << j;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 400);
 }
 
 TEST(TerrainDescriptorsTest, ParamsValidation) {
