@@ -12,6 +12,7 @@
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/experiment_seeds.hpp"
 #include "foothold/experiments/parallel_trials.hpp"
+#include "foothold/learning/cross_validation.hpp"
 #include "foothold/learning/csv_table.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 
@@ -77,6 +78,19 @@ LearnedSurface learnSurface(const SurfaceVariant& variant, const SampleSet& samp
         std::make_shared<const DecisionSurface>(DecisionSurface::fit(points, params.fit));
   } catch (const InputError& e) {
     learned.error = e.what();
+    return learned;
+  }
+  // The same learning on held-out trials: how well the surface predicts
+  // slip it has not seen. A data set that cannot be split (fewer trials
+  // than folds, a fold too small for the degree) keeps its surface and says
+  // why it has no validation.
+  try {
+    const CrossValidation validation =
+        crossValidate(samples, variant.inputs, params.bins, params.fit);
+    learned.surface = std::make_shared<const DecisionSurface>(
+        learned.surface->withValidation(surfaceValidation(validation)));
+  } catch (const InputError& e) {
+    learned.validation_error = e.what();
   }
   return learned;
 }

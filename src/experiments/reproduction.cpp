@@ -23,6 +23,7 @@
 #include "foothold/selection/foothold_selector.hpp"
 #include "foothold/selection/score_table.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
+#include "json_fields.hpp"
 
 #ifndef FOOTHOLD_VERSION
 #define FOOTHOLD_VERSION "unknown"
@@ -656,6 +657,16 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
       sj["terms"] = st.terms;
       sj["rms_residual"] = st.rms_residual;
       sj["condition_number"] = st.condition_number;
+      if (const auto& v = s.surface->validation()) {
+        sj["validation"] = {{"folds", v->folds},
+                            {"group_by", v->group_by},
+                            {"n", v->n},
+                            {"rmse", v->rmse},
+                            {"r2", experiments_detail::numberOrNull(v->r2)},
+                            {"spearman", experiments_detail::numberOrNull(v->spearman)}};
+      } else {
+        sj["validation_error"] = s.validation_error;
+      }
     } else {
       sj["error"] = s.error;
     }
@@ -736,15 +747,23 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
       plan.primitives.primitives.distance);
   md << fmt::format("## Learning (Figs. 4, 5)\n\n{} bins per axis, polynomial degree {}.\n\n",
                     plan.learning.bins.bins_per_axis, plan.learning.fit.degree)
-     << "| surface | samples | training points | terms | rms residual | file |\n"
-        "|---|---|---|---|---|---|\n";
+     << "The held-out columns: the same learning cross-validated over 5 folds of whole "
+        "trials, every stance predicted by a surface that did not see its trial (a negative "
+        "r² predicts worse than the mean slip; docs/learning.md \"Validation\").\n\n"
+     << "| surface | samples | training points | terms | rms residual | held-out rmse | "
+        "held-out r² | held-out Spearman ρ | file |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   for (const LearnedSurface& s : truth.surfaces) {
     if (s.surface) {
       const FitStatistics& st = s.surface->statistics();
-      md << fmt::format("| {} | {} | {} | {} | {:.4f} | surfaces/{}.json |\n", s.variant.name,
-                        s.samples, st.points, st.terms, st.rms_residual, s.variant.name);
+      const auto& v = s.surface->validation();
+      const std::string held_out =
+          v ? fmt::format("{:.4f} | {:.3f} | {:.3f}", v->rmse, v->r2, v->spearman)
+            : fmt::format("not validated: {} | | ", markdownEscape(s.validation_error));
+      md << fmt::format("| {} | {} | {} | {} | {:.4f} | {} | surfaces/{}.json |\n", s.variant.name,
+                        s.samples, st.points, st.terms, st.rms_residual, held_out, s.variant.name);
     } else {
-      md << fmt::format("| {} | {} | not fitted: {} | | | |\n", s.variant.name, s.samples,
+      md << fmt::format("| {} | {} | not fitted: {} | | | | | | |\n", s.variant.name, s.samples,
                         markdownEscape(s.error));
     }
   }

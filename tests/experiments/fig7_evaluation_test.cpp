@@ -7,6 +7,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <string>
 
 #include "experiments/experiments_test_support.hpp"
 #include "foothold/core/error.hpp"
@@ -53,6 +54,37 @@ TEST(Fig7Learning, LearnsTheFourVariantsOrSaysWhyNot) {
   const LearnedSurface starved = learnSurface(variants[1], syntheticSamples(5));
   EXPECT_FALSE(starved.surface);
   EXPECT_FALSE(starved.error.empty());
+}
+
+// The same samples in trials of 20 stances (a `trial` column, as collect writes).
+SampleSet syntheticTrials(std::size_t n) {
+  SampleSet set = syntheticSamples(n);
+  set.label_names = {"trial"};
+  for (std::size_t i = 0; i < n; ++i)
+    set.labels.push_back(std::to_string(i / 20));
+  return set;
+}
+
+TEST(Fig7Learning, ValidatesEachSurfaceOnHeldOutTrials) {
+  const SurfaceVariant k1k2k3 = paperSurfaceVariants()[1];
+  const LearnedSurface learned = learnSurface(k1k2k3, syntheticTrials(3000));
+  ASSERT_TRUE(learned.surface) << learned.error;
+  ASSERT_TRUE(learned.surface->validation().has_value()) << learned.validation_error;
+  const SurfaceValidation& v = *learned.surface->validation();
+  EXPECT_EQ(v.folds, 5);
+  EXPECT_EQ(v.group_by, "trial");
+  EXPECT_EQ(v.n, 3000u);
+  // The slip is a noise-free quadratic in K2 and K3: held out, the binned
+  // cubic still predicts most of its variance.
+  EXPECT_GT(v.r2, 0.8);
+  EXPECT_GT(v.spearman, 0.8);
+
+  // Without trials the surface is still learned, and says why it has no validation.
+  const LearnedSurface unlabelled = learnSurface(k1k2k3, syntheticSamples(3000));
+  ASSERT_TRUE(unlabelled.surface);
+  EXPECT_FALSE(unlabelled.surface->validation().has_value());
+  EXPECT_NE(unlabelled.validation_error.find("trial"), std::string::npos)
+      << unlabelled.validation_error;
 }
 
 TEST(Fig7Conditions, ComeInThePapersOrderWithUnavailableSurfacesMarked) {

@@ -79,6 +79,20 @@ TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
   }
   EXPECT_NE(md.find("## Findings"), std::string::npos);
   EXPECT_NE(md.find("## The terrain-family benchmark"), std::string::npos);
+  // Every surface's validation on held-out trials is reported; this plan's
+  // single random-terrain trial cannot be split into folds, and the report
+  // says so instead of a number (fig7_evaluation_test covers the numbers).
+  EXPECT_NE(md.find("held-out r²"), std::string::npos);
+  EXPECT_NE(md.find("| not validated: cross-validation with 5 folds needs at least as many groups"),
+            std::string::npos)
+      << md;
+  const nlohmann::json surface =
+      nlohmann::json::parse(readFile(options.out / "surfaces/random-K1K2.json"));
+  EXPECT_TRUE(surface.at("validation").is_null());
+  const nlohmann::json& surfaces = j.at("surfaces");
+  ASSERT_FALSE(surfaces.empty());
+  EXPECT_NE(surfaces[0].at("validation_error").get<std::string>().find("groups"),
+            std::string::npos);
   EXPECT_NE(md.find("| blocks | learned | 1 |"), std::string::npos) << md;
   EXPECT_EQ(j.at("gauntlet"), "gauntlet/gauntlet.json");
   EXPECT_NE(md.find("not drawn"), std::string::npos);  // figures missing, said so

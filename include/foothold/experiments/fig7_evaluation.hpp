@@ -55,12 +55,18 @@ struct LearnedSurface {
   SurfaceVariant variant;
   std::shared_ptr<const DecisionSurface> surface;  ///< null when the fit failed
   std::string error;                               ///< the fit's InputError message
-  std::size_t samples = 0;                         ///< samples it was learned from
+  /// Why the surface has no validation record (surface->validation()), if it has none.
+  std::string validation_error;
+  std::size_t samples = 0;  ///< samples it was learned from
 };
 
-/// Discretises `samples` over the variant's inputs and fits the polynomial.
-/// A fit the data cannot support (too few bins for the degree, …) is
-/// returned with its error, not thrown: the evaluation reports it.
+/// Discretises `samples` over the variant's inputs and fits the polynomial,
+/// then cross-validates the same learning on held-out trials (5 folds by the
+/// `trial` column, cross_validation.hpp) and attaches the result to the
+/// surface. A fit the data cannot support (too few bins for the degree, …)
+/// is returned with its error, not thrown: the evaluation reports it; a
+/// validation that cannot be made leaves the surface without one and says
+/// why in validation_error.
 [[nodiscard]] LearnedSurface learnSurface(const SurfaceVariant& variant, const SampleSet& samples,
                                           const LearningParams& params = {});
 
