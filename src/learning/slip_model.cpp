@@ -1,0 +1,514 @@
+#include "foothold/learning/slip_model.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "foothold/core/atomic_file.hpp"
+#include "foothold/core/error.hpp"
+#include "foothold/learning/csv_table.hpp"
+
+namespace foothold {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// An input whose range is below this fraction of its magnitude (or below the
+// absolute one) is constant up to rounding and is not scaled.
+constexpr double kRelativeFlatRange = 1e-9;
+constexpr double kAbsoluteFlatRange = 1e-12;
+// An LDLT pivot below this fraction of its diagonal entry makes the equations singular.
+constexpr double kPivotTolerance = 1e-12;
+// Rows of the design built at a time while XᵀX is accumulated.
+constexpr Eigen::Index kBlockRows = 256;
+
+// Shortest round-trip text in the style of %g: 0.0001, 1e-05, 0.01, 1.
+std::string shortNumber(double v) {
+  char buffer[64];
+  const auto [end, error] =
+      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general);
+  return error == std::errc{} ? std::string(buffer, end) : formatNumber(v);
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names)
+    out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+// The TerrainCoefficients member called `name`, or -1.
+int coefficientIndex(const std::string& name) noexcept {
+  static constexpr std::array<std::string_view, 4> kNames = {"K1", "K2", "K3", "K4"};
+  for (std::size_t i = 0; i < kNames.size(); ++i) {
+    if (name == kNames[i]) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void checkInputNames(const std::vector<std::string>& names, const char* what) {
+  if (names.empty()) {
+    throw InputError(std::string(what) +
+                     ": no inputs given (expected names such as K1,K2 or descriptive columns)");
+  }
+  if (names.size() > kMaxSlipModelInputs) {
+    throw InputError(std::string(what) + ": " + std::to_string(names.size()) +
+                     " inputs, more than the " + std::to_string(kMaxSlipModelInputs) +
+                     " a slip model takes");
+  }
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].empty()) throw InputError(std::string(what) + ": an input name is empty");
+    for (std::size_t j = 0; j < i; ++j) {
+      if (names[i] == names[j]) {
+        throw InputError(std::string(what) + ": input '" + names[i] + "' is listed twice");
+      }
+    }
+  }
+}
+
+// Calls sink(t, b_t(z)) for every basis function t in basis order. The one
+// definition of the basis: the fit and every prediction go through it.
+struct BasisShape {
+  SlipBasisKind kind = SlipBasisKind::kHinge;
+  int degree = 0;
+  bool interactions = false;
+  std::size_t dims = 0;
+  const double* knots = nullptr;         // kHinge: concatenated knots
+  const std::size_t* offsets = nullptr;  // kHinge: dims + 1 offsets into knots
+};
+
+template <typename Sink>
+inline void forEachBasisFunction(const BasisShape& shape, const double* z, Sink&& sink) noexcept {
+  const std::size_t d = shape.dims;
+  std::size_t t = 0;
+  sink(t++, 1.0);
+  if (shape.kind == SlipBasisKind::kPolynomial) {
+    for (std::size_t a = 0; a < d; ++a)
+      sink(t++, z[a]);
+    if (shape.degree >= 2) {
+      for (std::size_t a = 0; a < d; ++a) {
+        for (std::size_t b = a; b < d; ++b)
+          sink(t++, z[a] * z[b]);
+      }
+    }
+    if (shape.degree >= 3) {
+      for (std::size_t a = 0; a < d; ++a) {
+        for (std::size_t b = a; b < d; ++b) {
+          const double ab = z[a] * z[b];
+          for (std::size_t c = b; c < d; ++c)
+            sink(t++, ab * z[c]);
+        }
+      }
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < d; ++i) {
+    sink(t++, z[i]);
+    for (std::size_t j = shape.offsets[i]; j < shape.offsets[i + 1]; ++j) {
+      const double h = z[i] - shape.knots[j];
+      sink(t++, h > 0.0 ? h : 0.0);
+    }
+  }
+  if (shape.interactions) {
+    for (std::size_t a = 0; a < d; ++a) {
+      for (std::size_t b = a + 1; b < d; ++b)
+        sink(t++, z[a] * z[b]);
+    }
+  }
+}
+
+// Monomials of total degree <= degree in d variables: C(d + degree, degree).
+std::size_t monomialCount(std::size_t d, int degree) noexcept {
+  std::size_t count = 1;
+  for (int k = 1; k <= degree; ++k)
+    count = count * (d + static_cast<std::size_t>(k)) / static_cast<std::size_t>(k);
+  return count;
+}
+
+void checkDataset(const SlipDataset& data) {
+  checkInputNames(data.input_names, "slip model");
+  const std::size_t n = data.rows();
+  const std::size_t d = data.dims();
+  if (n == 0) throw InputError("slip model: the dataset has no rows");
+  if (data.inputs.size() != n * d) {
+    throw InputError("slip model dataset: " + std::to_string(data.inputs.size()) +
+                     " input values do not fill " + std::to_string(n) + " rows of " +
+                     std::to_string(d) + " inputs");
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    if (!std::isfinite(data.slip[r])) {
+      throw InputError("slip model dataset: the slip of row " + std::to_string(r) +
+                       " is not finite");
+    }
+    for (std::size_t i = 0; i < d; ++i) {
+      if (!std::isfinite(data.inputs[r * d + i])) {
+        throw InputError("slip model dataset: input '" + data.input_names[i] + "' of row " +
+                         std::to_string(r) + " is not finite");
+      }
+    }
+  }
+}
+
+// The knots of one input: the values at ranks ceil(k·n/(K+1)) (k = 1..K) of
+// the sorted standardised values, without those at the smallest or largest
+// value (their hinge is linear or zero on the data) and without duplicates.
+std::vector<double> knotsOf(std::vector<double> z, int knots) {
+  std::sort(z.begin(), z.end());
+  const std::size_t n = z.size();
+  const auto k_total = static_cast<std::size_t>(knots);
+  std::vector<double> out;
+  for (std::size_t k = 1; k <= k_total; ++k) {
+    const std::size_t rank = (k * n + k_total) / (k_total + 1);  // ceil(k n / (K + 1)), >= 1
+    const double v = z[std::min(rank, n) - 1];
+    if (v > z.front() && v < z.back() && (out.empty() || v > out.back())) out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace
+
+void SlipModelOptions::validate() const {
+  switch (basis) {
+    case SlipBasisKind::kPolynomial:
+      if (degree < 1 || degree > kMaxSlipModelDegree) {
+        throw InputError("slip model polynomial degree " + std::to_string(degree) +
+                         " is out of range (1.." + std::to_string(kMaxSlipModelDegree) + ")");
+      }
+      break;
+    case SlipBasisKind::kHinge:
+      if (knots < 1 || knots > kMaxSlipModelKnots) {
+        throw InputError("slip model hinge knots " + std::to_string(knots) +
+                         " is out of range (1.." + std::to_string(kMaxSlipModelKnots) + ")");
+      }
+      break;
+    default:
+      throw InputError("slip model basis kind " + std::to_string(static_cast<int>(basis)) +
+                       " is unknown (polynomial or hinge)");
+  }
+  if (!(std::isfinite(ridge_lambda) && ridge_lambda >= 0.0)) {
+    throw InputError("slip model ridge_lambda " + formatNumber(ridge_lambda) +
+                     " must be a finite number >= 0");
+  }
+}
+
+std::string describe(const SlipModelOptions& options) {
+  const std::string lambda = ", lambda " + shortNumber(options.ridge_lambda);
+  if (options.basis == SlipBasisKind::kPolynomial) {
+    return "polynomial degree " + std::to_string(options.degree) + lambda;
+  }
+  return "hinge, " + std::to_string(options.knots) + " knots" +
+         (options.interactions ? " with interactions" : "") + lambda;
+}
+
+void SlipModelValidation::validate() const {
+  const auto fail = [](const std::string& what) {
+    throw InputError("slip model validation record: " + what);
+  };
+  if (folds < 2) fail("folds = " + std::to_string(folds) + " (at least 2)");
+  if (quality.n == 0) fail("n = 0 held-out predictions");
+  if (!(std::isfinite(quality.rmse) && quality.rmse >= 0.0)) {
+    fail("rmse = " + formatNumber(quality.rmse) + " (finite, >= 0)");
+  }
+  if (std::isinf(quality.r2) || quality.r2 > 1.0) {
+    fail("r2 = " + formatNumber(quality.r2) + " (at most 1)");
+  }
+  if (std::isinf(quality.spearman) || quality.spearman < -1.0 || quality.spearman > 1.0) {
+    fail("spearman = " + formatNumber(quality.spearman) + " (in [-1, 1])");
+  }
+  if (candidates == 0) fail("candidates = 0 (at least 1)");
+}
+
+SlipDataset slipDatasetFromSamples(const SampleSet& samples,
+                                   const std::vector<std::string>& input_names) {
+  checkInputNames(input_names, "slip model inputs");
+  const std::size_t width = samples.label_names.size();
+  if (samples.labels.size() != samples.size() * width) {
+    throw InputError("samples: " + std::to_string(samples.labels.size()) +
+                     " descriptive fields do not fill " + std::to_string(samples.size()) +
+                     " rows of " + std::to_string(width) + " columns");
+  }
+  // Per input: the coefficient (0..3) or the descriptive column (4 + c).
+  std::vector<std::size_t> source;
+  for (const std::string& name : input_names) {
+    const int k = coefficientIndex(name);
+    if (k >= 0) {
+      source.push_back(static_cast<std::size_t>(k));
+      continue;
+    }
+    const auto it = std::find(samples.label_names.begin(), samples.label_names.end(), name);
+    if (it == samples.label_names.end()) {
+      std::vector<std::string> there = {"K1", "K2", "K3", "K4"};
+      there.insert(there.end(), samples.label_names.begin(), samples.label_names.end());
+      throw InputError("slip model input '" + name +
+                       "' is not a column of the samples (columns: " + joined(there) + ")");
+    }
+    source.push_back(4 + static_cast<std::size_t>(it - samples.label_names.begin()));
+  }
+
+  SlipDataset out;
+  out.input_names = input_names;
+  const std::size_t d = input_names.size();
+  out.inputs.reserve(samples.size() * d);
+  out.slip.reserve(samples.size());
+  out.source_rows.reserve(samples.size());
+  std::vector<double> row(d);
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    const Sample& sample = samples.samples[s];
+    bool finite = true;
+    for (std::size_t i = 0; i < d; ++i) {
+      if (source[i] < 4) {
+        row[i] = asArray(sample.k)[source[i]];
+      } else {
+        const std::string& field = samples.labels[s * width + (source[i] - 4)];
+        const std::optional<double> v = parseNumber(field);
+        if (!v) {
+          throw InputError("sample row " + std::to_string(s) + " (counting from 0), column '" +
+                           input_names[i] + "': '" + field + "' is not a number");
+        }
+        row[i] = *v;
+      }
+      finite = finite && std::isfinite(row[i]);
+    }
+    if (!std::isfinite(sample.slip)) {
+      throw InputError("sample row " + std::to_string(s) + " (counting from 0): slip is " +
+                       formatNumber(sample.slip) + "; it must be finite");
+    }
+    if (!finite) {
+      ++out.dropped_non_finite;
+      continue;
+    }
+    out.inputs.insert(out.inputs.end(), row.begin(), row.end());
+    out.slip.push_back(sample.slip);
+    out.source_rows.push_back(s);
+  }
+  if (out.rows() == 0) {
+    throw InputError("slip model inputs " + joined(input_names) + ": none of the " +
+                     std::to_string(samples.size()) +
+                     " samples has every input finite (nan or inf in each)");
+  }
+  return out;
+}
+
+std::size_t SlipModel::expectedBasisSize() const noexcept {
+  const std::size_t d = names_.size();
+  if (options_.basis == SlipBasisKind::kPolynomial) return monomialCount(d, options_.degree);
+  return 1 + d + knot_values_.size() + (options_.interactions ? d * (d - 1) / 2 : 0);
+}
+
+std::span<const double> SlipModel::knots(std::size_t input) const noexcept {
+  if (options_.basis != SlipBasisKind::kHinge || input + 1 >= knot_offsets_.size()) return {};
+  return std::span<const double>(knot_values_)
+      .subspan(knot_offsets_[input], knot_offsets_[input + 1] - knot_offsets_[input]);
+}
+
+SlipModel SlipModel::fit(const SlipDataset& data, const SlipModelOptions& options) {
+  return fitForLambdas(data, options, std::span<const double>(&options.ridge_lambda, 1)).front();
+}
+
+std::vector<SlipModel> SlipModel::fitForLambdas(const SlipDataset& data,
+                                                const SlipModelOptions& options,
+                                                std::span<const double> lambdas) {
+  if (lambdas.empty()) throw InputError("slip model: no ridge_lambda to fit");
+  for (const double lambda : lambdas) {
+    SlipModelOptions o = options;
+    o.ridge_lambda = lambda;
+    o.validate();
+  }
+  checkDataset(data);
+  const std::size_t n = data.rows();
+  const std::size_t d = data.dims();
+  SlipModel model;
+  model.names_ = data.input_names;
+  model.options_ = options;
+  model.mean_.assign(d, 0.0);
+  model.scale_.assign(d, 1.0);
+  // A constant input is 0 in every training row, so its basis functions are
+  // zero columns and get coefficient 0 (below).
+  std::vector<char> constant(d, 0);
+  for (std::size_t i = 0; i < d; ++i) {
+    double lo = data.inputs[i];
+    double hi = lo;
+    double sum = 0.0;
+    for (std::size_t r = 0; r < n; ++r) {
+      const double x = data.inputs[r * d + i];
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+      sum += x;
+    }
+    const double range = hi - lo;
+    if (range <= kAbsoluteFlatRange ||
+        range <= kRelativeFlatRange * std::max(std::abs(lo), std::abs(hi))) {
+      model.mean_[i] = lo;
+      constant[i] = 1;
+      continue;
+    }
+    const double mean = sum / static_cast<double>(n);
+    double squares = 0.0;
+    for (std::size_t r = 0; r < n; ++r) {
+      const double e = data.inputs[r * d + i] - mean;
+      squares += e * e;
+    }
+    const double scale = std::sqrt(squares / static_cast<double>(n));
+    if (!std::isfinite(mean) || !(std::isfinite(scale) && scale > 0.0)) {
+      throw InputError("slip model input '" + data.input_names[i] +
+                       "': its values are too large to standardise");
+    }
+    model.mean_[i] = mean;
+    model.scale_[i] = scale;
+  }
+  const auto standardised = [&](std::size_t r, std::size_t i) {
+    return constant[i] ? 0.0 : (data.inputs[r * d + i] - model.mean_[i]) / model.scale_[i];
+  };
+  model.knot_offsets_.assign(1, 0);
+  if (options.basis == SlipBasisKind::kHinge) {
+    std::vector<double> column(n);
+    for (std::size_t i = 0; i < d; ++i) {
+      for (std::size_t r = 0; r < n; ++r)
+        column[r] = standardised(r, i);
+      const std::vector<double> k = knotsOf(column, options.knots);
+      model.knot_values_.insert(model.knot_values_.end(), k.begin(), k.end());
+      model.knot_offsets_.push_back(model.knot_values_.size());
+    }
+  }
+  const auto [lo, hi] = std::minmax_element(data.slip.begin(), data.slip.end());
+  model.slip_min_ = *lo;
+  model.slip_max_ = *hi;
+
+  const std::size_t p = model.expectedBasisSize();
+  if (n < p + 1) {
+    SlipModelOptions described = options;
+    described.ridge_lambda = lambdas.front();
+    throw InputError("too few samples for " + describe(described) + ": need at least " +
+                     std::to_string(p + 1) + ", have " + std::to_string(n));
+  }
+  const auto pp = static_cast<Eigen::Index>(p);
+  const BasisShape shape{options.basis,
+                         options.degree,
+                         options.interactions,
+                         d,
+                         model.knot_values_.data(),
+                         model.knot_offsets_.data()};
+  Eigen::MatrixXd xtx = Eigen::MatrixXd::Zero(pp, pp);
+  Eigen::VectorXd xty = Eigen::VectorXd::Zero(pp);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> block(kBlockRows, pp);
+  Eigen::VectorXd y(kBlockRows);
+  std::array<double, kMaxSlipModelInputs> z{};
+  for (std::size_t first = 0; first < n; first += static_cast<std::size_t>(kBlockRows)) {
+    const auto m =
+        static_cast<Eigen::Index>(std::min(n - first, static_cast<std::size_t>(kBlockRows)));
+    for (Eigen::Index b = 0; b < m; ++b) {
+      const std::size_t r = first + static_cast<std::size_t>(b);
+      for (std::size_t i = 0; i < d; ++i)
+        z[i] = standardised(r, i);
+      double* out = block.row(b).data();
+      forEachBasisFunction(shape, z.data(), [out](std::size_t t, double v) { out[t] = v; });
+      y[b] = data.slip[r];
+    }
+    const auto rows = block.topRows(m);
+    xtx.selfadjointView<Eigen::Lower>().rankUpdate(rows.transpose());
+    xty.noalias() += rows.transpose() * y.head(m);
+  }
+  std::vector<SlipModel> models;
+  models.reserve(lambdas.size());
+  for (const double lambda : lambdas) {
+    SlipModel& m = models.emplace_back(model);
+    m.options_.ridge_lambda = lambda;
+    Eigen::MatrixXd a = xtx;
+    const double penalty = lambda * static_cast<double>(n);
+    for (Eigen::Index j = 1; j < pp; ++j) {
+      a(j, j) += penalty;
+      // A basis function that is zero on every training row (e.g. of a
+      // constant input) has a zero row and column: give it coefficient 0.
+      if (a(j, j) == 0.0) a(j, j) = 1.0;
+    }
+    const Eigen::LDLT<Eigen::MatrixXd, Eigen::Lower> ldlt(a);
+    // Pivot k over the diagonal entry it started from (in pivoting order) is
+    // the share of its basis function not explained by the functions pivoted
+    // before it: near 0, the function is a combination of them.
+    const Eigen::VectorXd start = ldlt.transpositionsP() * Eigen::VectorXd(a.diagonal());
+    const Eigen::VectorXd pivots = ldlt.vectorD();
+    bool singular = ldlt.info() != Eigen::Success;
+    for (Eigen::Index k = 0; k < pp && !singular; ++k)
+      singular = !(pivots[k] > kPivotTolerance * start[k]);
+    if (singular) {
+      throw InputError("slip model " + describe(m.options_) + ": the normal equations of the " +
+                       std::to_string(n) + " samples are singular (the basis functions are " +
+                       "linearly dependent on the data); use a ridge penalty lambda > 0 or a " +
+                       "smaller basis");
+    }
+    const Eigen::VectorXd beta = ldlt.solve(xty);
+    if (!beta.allFinite()) {
+      throw InputError("slip model " + describe(m.options_) +
+                       ": the fitted coefficients are not finite");
+    }
+    m.coefficients_.assign(beta.data(), beta.data() + beta.size());
+  }
+  return models;
+}
+
+double SlipModel::predictRow(const double* x) const noexcept {
+  if (coefficients_.empty()) return kNaN;  // an empty model
+  const std::size_t d = names_.size();
+  std::array<double, kMaxSlipModelInputs> z;
+  for (std::size_t i = 0; i < d; ++i) {
+    if (!std::isfinite(x[i])) return kNaN;
+    z[i] = (x[i] - mean_[i]) / scale_[i];
+  }
+  const BasisShape shape{options_.basis,      options_.degree,     options_.interactions, d,
+                         knot_values_.data(), knot_offsets_.data()};
+  const double* c = coefficients_.data();
+  double sum = 0.0;
+  forEachBasisFunction(shape, z.data(), [&sum, c](std::size_t t, double v) { sum += c[t] * v; });
+  if (!options_.clamp) return sum;
+  return sum < slip_min_ ? slip_min_ : (sum > slip_max_ ? slip_max_ : sum);
+}
+
+double SlipModel::predict(std::span<const double> x) const noexcept {
+  if (x.size() != names_.size()) return kNaN;
+  return predictRow(x.data());
+}
+
+void SlipModel::predictColumns(std::span<const std::span<const double>> columns,
+                               std::span<double> out) const {
+  const std::size_t d = names_.size();
+  if (columns.size() != d) {
+    throw std::invalid_argument("SlipModel::predictColumns: " + std::to_string(columns.size()) +
+                                " columns for a model of " + std::to_string(d) + " inputs");
+  }
+  for (std::size_t i = 0; i < d; ++i) {
+    if (columns[i].size() != out.size()) {
+      throw std::invalid_argument("SlipModel::predictColumns: column " + std::to_string(i) +
+                                  " has " + std::to_string(columns[i].size()) + " values for " +
+                                  std::to_string(out.size()) + " cells");
+    }
+  }
+  std::array<double, kMaxSlipModelInputs> x;
+  for (std::size_t c = 0; c < out.size(); ++c) {
+    for (std::size_t i = 0; i < d; ++i)
+      x[i] = columns[i][c];
+    out[c] = predictRow(x.data());
+  }
+}
+
+SlipModel SlipModel::withValidation(SlipModelValidation v) const {
+  v.validate();
+  SlipModel copy = *this;
+  copy.validation_ = std::move(v);
+  return copy;
+}
+
+SlipModel SlipModel::withProvenance(SlipModelProvenance p) const {
+  SlipModel copy = *this;
+  copy.provenance_ = std::move(p);
+  return copy;
+}
+
+void saveSlipModel(const SlipModel& model, const std::filesystem::path& path) {
+  writeFileAtomically(path, model.toJson());
+}
+
+}  // namespace foothold
