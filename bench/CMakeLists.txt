@@ -14,4 +14,6 @@ foreach(source ${bench_sources})
     target_link_libraries(foothold_${name} PRIVATE foothold::viewer)
   endif()
   target_link_libraries(foothold_${name} PRIVATE benchmark::benchmark foothold_compile_options)
+  # Benchmarks that read shipped files (models/) find them in the source tree.
+  target_compile_definitions(foothold_${name} PRIVATE FOOTHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

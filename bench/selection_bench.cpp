@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <random>
 
@@ -14,6 +15,7 @@
 #include "foothold/learning/decision_surface.hpp"
 #include "foothold/selection/baseline_planners.hpp"
 #include "foothold/selection/foothold_selector.hpp"
+#include "foothold/selection/slip_model_selector.hpp"
 
 namespace {
 
@@ -157,6 +159,16 @@ void BM_SelectWindowLearnedWithReachability(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SelectWindowLearnedWithReachability);
+
+// The descriptor selector with the shipped model (15 descriptors + K3,
+// hinge basis): descriptors of the window block plus the model per cell.
+void BM_SelectWindowDescriptorModel(benchmark::State& state) {
+  const std::filesystem::path shipped =
+      std::filesystem::path(FOOTHOLD_SOURCE_DIR) / "models" / "learned.json";
+  SlipModelSelector planner(std::make_shared<const SlipModel>(loadSlipModel(shipped)));
+  BM_SelectWindow(state, planner);
+}
+BENCHMARK(BM_SelectWindowDescriptorModel);
 
 void BM_SelectWindowHeuristic(benchmark::State& state) {
   HeuristicPlanner planner;

@@ -9,6 +9,12 @@
 namespace foothold::cli {
 namespace {
 
+std::atomic<bool> g_interrupt_flag{false};
+
+extern "C" void raiseInterruptFlag(int /*signal*/) {
+  g_interrupt_flag.store(true);
+}
+
 std::vector<double> parseNumbers(const std::string& text, std::size_t expected,
                                  const std::string& option) {
   std::vector<double> values;
@@ -46,6 +52,21 @@ Eigen::Vector2d parseVector2(const std::string& text, const std::string& option)
 Eigen::Vector3d parseVector3(const std::string& text, const std::string& option) {
   const auto v = parseNumbers(text, 3, option);
   return {v[0], v[1], v[2]};
+}
+
+InterruptFlag::InterruptFlag()
+    : previous_int_(std::signal(SIGINT, raiseInterruptFlag)),
+      previous_term_(std::signal(SIGTERM, raiseInterruptFlag)) {
+  g_interrupt_flag.store(false);
+}
+
+InterruptFlag::~InterruptFlag() {
+  std::signal(SIGINT, previous_int_);
+  std::signal(SIGTERM, previous_term_);
+}
+
+const std::atomic<bool>* InterruptFlag::flag() const noexcept {
+  return &g_interrupt_flag;
 }
 
 }  // namespace foothold::cli

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
+#include <csignal>
 #include <string>
 
 namespace foothold::cli {
@@ -16,5 +18,27 @@ enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitSim
 Eigen::Vector2d parseVector2(const std::string& text, const std::string& option);
 /// Parses "x,y,z"; throws InputError naming `option` otherwise.
 Eigen::Vector3d parseVector3(const std::string& text, const std::string& option);
+
+/// While alive, SIGINT and SIGTERM raise a flag instead of ending the
+/// process, so that a long command stops starting work, keeps what it has
+/// (journals) and returns; the previous handlers come back on destruction.
+/// One at a time.
+class InterruptFlag {
+ public:
+  InterruptFlag();
+  ~InterruptFlag();
+  InterruptFlag(const InterruptFlag&) = delete;
+  InterruptFlag& operator=(const InterruptFlag&) = delete;
+
+  /// The flag, for the library's `stop` options.
+  [[nodiscard]] const std::atomic<bool>* flag() const noexcept;
+  /// A signal arrived.
+  [[nodiscard]] bool raised() const noexcept { return flag()->load(); }
+
+ private:
+  using Handler = void (*)(int);
+  Handler previous_int_;
+  Handler previous_term_;
+};
 
 }  // namespace foothold::cli

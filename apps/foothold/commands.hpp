@@ -22,5 +22,6 @@ void addReproduceCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addGauntletCommand(CLI::App& app);
+void addTrainCommand(CLI::App& app);
 
 }  // namespace foothold::cli

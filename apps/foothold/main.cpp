@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   addEvaluateCommand(app);
   addScenarioCommand(app);
   addGauntletCommand(app);
+  addTrainCommand(app);
   addReproduceCommand(app);
   addViewCommand(app);
   addRenderCommand(app);

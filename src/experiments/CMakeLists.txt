@@ -4,7 +4,7 @@ foothold_add_module(experiments
           experiment_seeds.cpp parallel_trials.cpp collection_protocol.cpp sample_collector.cpp
           sample_files.cpp sample_journal.cpp sample_collection.cpp progress_line.cpp
           fig7_evaluation.cpp fig7_pipeline.cpp plot_tool.cpp rocky_scenario.cpp
-          findings.cpp reproduction.cpp fall_cause.cpp gauntlet.cpp
+          findings.cpp reproduction.cpp fall_cause.cpp gauntlet.cpp model_training.cpp
   DEPENDS foothold::sim foothold::control foothold::selection foothold::learning
           foothold::mapping foothold::terrain foothold::robot foothold::grid foothold::core
           Eigen3::Eigen Threads::Threads

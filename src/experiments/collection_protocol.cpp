@@ -15,6 +15,8 @@ namespace {
 
 constexpr std::size_t kTripods = 2;
 constexpr std::size_t kDefaultRandomTrials = 100;
+constexpr std::size_t kDefaultTrialsPerFamily = 10;
+constexpr std::size_t kQuickTrialsPerFamily = 2;
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw InputError("collection protocol: " + message);
@@ -27,13 +29,28 @@ bool finitePositive(double v) {
 }  // namespace
 
 std::string_view toString(CollectionStrategy strategy) noexcept {
-  return strategy == CollectionStrategy::kRandom ? "random" : "primitives";
+  switch (strategy) {
+    case CollectionStrategy::kRandom:
+      return "random";
+    case CollectionStrategy::kPrimitives:
+      return "primitives";
+    case CollectionStrategy::kFamilies:
+      return "families";
+  }
+  return "unknown";
 }
 
 CollectionStrategy parseCollectionStrategy(std::string_view text) {
   if (text == "random") return CollectionStrategy::kRandom;
   if (text == "primitives") return CollectionStrategy::kPrimitives;
-  throw InputError("strategy: '" + std::string(text) + "' is not one of random, primitives");
+  if (text == "families") return CollectionStrategy::kFamilies;
+  throw InputError("strategy: '" + std::string(text) +
+                   "' is not one of random, primitives, families");
+}
+
+TerrainFamily familyOfTrial(const FamilyStrategyParams& params, std::size_t trial) {
+  if (params.families.empty()) throw InputError("collection protocol: families is empty");
+  return params.families[trial % params.families.size()];
 }
 
 std::size_t PrimitiveStrategyParams::configurationCount() const noexcept {
@@ -59,8 +76,15 @@ PrimitiveConfiguration primitiveConfiguration(const PrimitiveStrategyParams& par
 
 std::size_t CollectionProtocol::trialCount() const noexcept {
   if (trials > 0) return trials;
-  return strategy == CollectionStrategy::kRandom ? kDefaultRandomTrials
-                                                 : primitives.configurationCount();
+  switch (strategy) {
+    case CollectionStrategy::kRandom:
+      return kDefaultRandomTrials;
+    case CollectionStrategy::kPrimitives:
+      return primitives.configurationCount();
+    case CollectionStrategy::kFamilies:
+      return kDefaultTrialsPerFamily * families.families.size();
+  }
+  return 0;
 }
 
 void CollectionProtocol::validate() const {
@@ -72,6 +96,19 @@ void CollectionProtocol::validate() const {
             "random.distance must be in (0, 1.5] m");
     require(finitePositive(random.terrain_size.x()) && finitePositive(random.terrain_size.y()),
             "random.terrain_size must be positive");
+  } else if (strategy == CollectionStrategy::kFamilies) {
+    const FamilyStrategyParams& f = families;
+    require(!f.families.empty(), "families is empty");
+    for (std::size_t a = 0; a < f.families.size(); ++a) {
+      for (std::size_t b = a + 1; b < f.families.size(); ++b) {
+        require(f.families[a] != f.families[b],
+                "family " + std::string(toString(f.families[a])) + " is listed twice");
+      }
+    }
+    require(finitePositive(f.failure_slip) && f.failure_slip <= 100.0,
+            "families.failure_slip must be in (0, 100]");
+    require(std::isfinite(f.fall_window) && f.fall_window >= 0.0 && f.fall_window <= 10.0,
+            "families.fall_window must be in [0, 10] s");
   } else {
     const PrimitiveStrategyParams& p = primitives;
     require(!p.kinds.empty(), "primitives.kinds is empty");
@@ -98,6 +135,9 @@ CollectionProtocol defaultCollectionProtocol(CollectionStrategy strategy, bool q
   if (quick) {
     p.random.distance = 0.4;
     if (strategy == CollectionStrategy::kRandom) p.trials = 24;
+    if (strategy == CollectionStrategy::kFamilies) {
+      p.trials = kQuickTrialsPerFamily * p.families.families.size();
+    }
     p.primitives.heights = {0.0, 0.02, 0.04};
     p.primitives.yaws_deg = {0.0, 90.0, 180.0, 270.0};
   }
@@ -129,6 +169,15 @@ std::string protocolDescription(const CollectionProtocol& protocol) {
                     {"octaves", r.rough.octaves},
                     {"persistence", r.rough.persistence}};
     j["distance_m"] = r.distance;
+  } else if (protocol.strategy == CollectionStrategy::kFamilies) {
+    const FamilyStrategyParams& f = protocol.families;
+    nlohmann::json names = nlohmann::json::array();
+    for (TerrainFamily family : f.families)
+      names.push_back(std::string(toString(family)));
+    j["families"] = {{"families", names},
+                     {"path", "each scene's own"},
+                     {"failure_slip", f.failure_slip},
+                     {"fall_window_s", f.fall_window}};
   } else {
     const PrimitiveStrategyParams& p = protocol.primitives;
     nlohmann::json kinds = nlohmann::json::array();

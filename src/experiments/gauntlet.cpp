@@ -92,8 +92,8 @@ void GauntletOptions::validate() const {
   if (jobs < 0) throw InputError("gauntlet: jobs must be >= 0 (0 = one per core)");
   for (const GauntletPlanner& p : planners) {
     if (p.name.empty()) throw InputError("gauntlet: a planner has no name");
-    if (p.spec.kind == PlannerSpec::Kind::kLearned && !p.spec.surface) {
-      throw InputError("gauntlet: planner " + p.name + " needs a decision surface");
+    if (p.spec.kind == PlannerSpec::Kind::kLearned && !p.spec.surface && !p.spec.model) {
+      throw InputError("gauntlet: planner " + p.name + " needs a decision surface or a model");
     }
   }
   for (std::size_t a = 0; a < planners.size(); ++a) {

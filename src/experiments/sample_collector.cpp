@@ -1,13 +1,17 @@
 #include "foothold/experiments/sample_collector.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <string>
 #include <utility>
 
+#include "foothold/control/standing_pose.hpp"
+#include "foothold/control/walk_path.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/experiment_seeds.hpp"
+#include "foothold/features/terrain_descriptors.hpp"
 #include "foothold/learning/csv_table.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 
@@ -56,6 +60,35 @@ const std::vector<std::string> kPrimitiveColumns{"K1",
                                                  "run_seed",
                                                  "fell"};
 
+const std::vector<std::string> kFamilyColumns{"K1",
+                                              "K2",
+                                              "K3",
+                                              "K4",
+                                              "slip",
+                                              "trial",
+                                              "leg",
+                                              "stance",
+                                              "family",
+                                              "scene_seed",
+                                              "run_seed",
+                                              "target_x",
+                                              "target_y",
+                                              "target_z",
+                                              "slip_distance",
+                                              "sliding_distance",
+                                              "intended_motion",
+                                              "fell",
+                                              "failure",
+                                              "measured_slip"};
+
+// The strategy's columns followed by the terrain descriptors of the cell
+// (features/terrain_descriptors.hpp), in their fixed order.
+std::vector<std::string> withDescriptorColumns(std::vector<std::string> columns) {
+  for (std::string_view name : descriptorNames())
+    columns.emplace_back(name);
+  return columns;
+}
+
 bool coefficientsKnown(const TerrainCoefficients& k) {
   return std::isfinite(k.k1) && std::isfinite(k.k2) && std::isfinite(k.k3) && std::isfinite(k.k4);
 }
@@ -78,6 +111,39 @@ std::string beginRow(const StanceRecord& s) {
   return row;
 }
 
+// The record of stance k of a walk (random and families strategies): K1..K4,
+// slip, trial, leg, stance, the strategy's text fields (seeds, family), the
+// target, the slip measures and fell.
+std::string walkStanceRow(const StanceRecord& s, std::size_t trial, std::size_t k,
+                          std::initializer_list<std::string> texts, bool fell) {
+  std::string row = beginRow(s);
+  field(row, std::to_string(trial));
+  field(row, std::string(legName(s.leg)));
+  field(row, std::to_string(k));
+  for (const std::string& text : texts)
+    field(row, text);
+  for (double v : {s.target.x(), s.target.y(), s.target.z(), s.slip_distance, s.sliding_distance,
+                   s.intended_motion}) {
+    field(row, v);
+  }
+  field(row, std::string(fell ? "1" : "0"));
+  return row;
+}
+
+// Appends the descriptors of the cell under `target` on the walk's terrain
+// (the map every collection planner reads); NaN off the map.
+void descriptorFields(std::string& row, const HeightGrid& terrain, const Eigen::Vector3d& target) {
+  const std::optional<CellIndex> cell = cellContaining(terrain.geometry(), target.head<2>());
+  DescriptorVector d;
+  if (cell) {
+    d = computeDescriptors(terrain, nullptr, *cell);
+  } else {
+    d.fill(kNaN);
+  }
+  for (double v : d)
+    field(row, v);
+}
+
 WalkSetup baseSetup(const CollectionProtocol& protocol, double distance, std::uint64_t seed) {
   WalkSetup setup;
   setup.path = {PathSegment{PathSegment::Kind::kForward, distance}};
@@ -90,14 +156,28 @@ WalkSetup baseSetup(const CollectionProtocol& protocol, double distance, std::ui
 
 }  // namespace
 
+std::string_view stanceFailure(const StanceRecord& stance, const WalkResult& walk,
+                               double fall_window) noexcept {
+  if (!stance.achievable) return "no_support";
+  if (walk.fell && stance.start_time <= walk.fall_time &&
+      stance.start_time >= walk.fall_time - fall_window) {
+    return "fall";
+  }
+  return "none";
+}
+
 SampleCollector::SampleCollector(CollectionProtocol protocol) : protocol_(std::move(protocol)) {
   protocol_.validate();
   centres_.fill(Eigen::Vector2d::Constant(kNaN));
   if (protocol_.strategy == CollectionStrategy::kRandom) {
-    columns_ = kRandomColumns;
+    columns_ = withDescriptorColumns(kRandomColumns);
     return;
   }
-  columns_ = kPrimitiveColumns;
+  if (protocol_.strategy == CollectionStrategy::kFamilies) {
+    columns_ = withDescriptorColumns(kFamilyColumns);
+    return;
+  }
+  columns_ = withDescriptorColumns(kPrimitiveColumns);
   const PrimitiveStrategyParams& p = protocol_.primitives;
   flat_ = HeightGrid(terrainGeometry(p.terrain_size), 0.0);
 
@@ -148,6 +228,15 @@ WalkSetup SampleCollector::trialSetup(std::size_t trial) const {
     setup.terrain = generateRoughTerrain(terrainGeometry(r.terrain_size), r.rough, terrain_seed);
     return setup;
   }
+  if (protocol_.strategy == CollectionStrategy::kFamilies) {
+    const FamilyScene scene =
+        generateFamilyScene(familyOfTrial(protocol_.families, trial), familySceneSeed(trial));
+    WalkSetup setup = baseSetup(protocol_, 0.0, run_seed);
+    setup.terrain = scene.heights;
+    setup.path = parseWalkPath(scene.path);
+    setup.start = scene.start;
+    return setup;
+  }
   const PrimitiveStrategyParams& p = protocol_.primitives;
   const PrimitiveConfiguration c = primitiveConfiguration(p, trial);
   WalkSetup setup = baseSetup(protocol_, p.distance, run_seed);
@@ -175,10 +264,67 @@ TrialSamples SampleCollector::run(std::size_t trial) const {
     failed.trial = trial;
     failed.error = e.what();
     return failed;
+  } catch (const StartPoseError& e) {
+    // A scene with no standing pose at its start (reproducible, like a
+    // divergence): no samples.
+    TrialSamples failed;
+    failed.trial = trial;
+    failed.error = e.what();
+    return failed;
   }
-  return protocol_.strategy == CollectionStrategy::kRandom
-             ? samplesFromRandomWalk(trial, setup, result)
-             : samplesFromPrimitiveWalk(trial, setup, result);
+  switch (protocol_.strategy) {
+    case CollectionStrategy::kRandom:
+      return samplesFromRandomWalk(trial, setup, result);
+    case CollectionStrategy::kPrimitives:
+      return samplesFromPrimitiveWalk(trial, setup, result);
+    case CollectionStrategy::kFamilies:
+      return samplesFromFamilyWalk(trial, setup, result);
+  }
+  return {};
+}
+
+std::uint64_t SampleCollector::familySceneSeed(std::size_t trial) const {
+  return deriveSeed(protocol_.seed, SeedStream::kCollectionFamilyScene, trial);
+}
+
+TrialSamples SampleCollector::samplesFromFamilyWalk(std::size_t trial, const WalkSetup& setup,
+                                                    const WalkResult& result) const {
+  TrialSamples out;
+  out.trial = trial;
+  const FamilyStrategyParams& f = protocol_.families;
+  const std::string family(toString(familyOfTrial(f, trial)));
+  const std::string scene_seed = std::to_string(familySceneSeed(trial));
+  const std::string run_seed = std::to_string(*setup.seed);
+  for (std::size_t k = 0; k < result.stances.size(); ++k) {
+    const StanceRecord& s = result.stances[k];
+    if (!s.searched) continue;  // the start posture: not a chosen foothold
+    // The failures first: they are labelled even without a slip value.
+    const std::string failure(stanceFailure(s, result, f.fall_window));
+    const bool failed = failure != "none";
+    StanceRecord labelled = s;
+    if (!s.achievable) {
+      // No search answer to take K1..K4 from: those of the cell the foot was
+      // sent to (the nominal foothold, so K4 = 0), for a vertical touch-down.
+      const std::optional<CellIndex> cell =
+          cellContaining(setup.terrain.geometry(), s.target.head<2>());
+      labelled.coefficients =
+          cell ? computeCoefficients(setup.terrain, *cell, Eigen::Vector3d(0.0, 0.0, -1.0),
+                                     s.target.head<2>())
+               : TerrainCoefficients{kNaN, kNaN, kNaN, kNaN};
+    }
+    if (!coefficientsKnown(labelled.coefficients) || (!failed && !std::isfinite(s.slip))) {
+      ++out.dropped;
+      continue;
+    }
+    if (failed) labelled.slip = f.failure_slip;
+    std::string row =
+        walkStanceRow(labelled, trial, k, {family, scene_seed, run_seed}, result.fell);
+    field(row, failure);
+    field(row, s.slip);
+    descriptorFields(row, setup.terrain, s.target);
+    out.rows.push_back(std::move(row));
+  }
+  return out;
 }
 
 TrialSamples SampleCollector::samplesFromRandomWalk(std::size_t trial, const WalkSetup& setup,
@@ -195,17 +341,8 @@ TrialSamples SampleCollector::samplesFromRandomWalk(std::size_t trial, const Wal
       ++out.dropped;
       continue;
     }
-    std::string row = beginRow(s);
-    field(row, std::to_string(trial));
-    field(row, std::string(legName(s.leg)));
-    field(row, std::to_string(k));
-    field(row, terrain_seed);
-    field(row, run_seed);
-    for (double v : {s.target.x(), s.target.y(), s.target.z(), s.slip_distance, s.sliding_distance,
-                     s.intended_motion}) {
-      field(row, v);
-    }
-    field(row, std::string(result.fell ? "1" : "0"));
+    std::string row = walkStanceRow(s, trial, k, {terrain_seed, run_seed}, result.fell);
+    descriptorFields(row, setup.terrain, s.target);
     out.rows.push_back(std::move(row));
   }
   return out;
@@ -255,6 +392,7 @@ TrialSamples SampleCollector::samplesFromPrimitiveWalk(std::size_t trial, const 
     }
     field(row, std::to_string(*setup.seed));
     field(row, std::string(result.fell ? "1" : "0"));
+    descriptorFields(row, setup.terrain, first->target);
     out.rows.push_back(std::move(row));
   }
   return out;

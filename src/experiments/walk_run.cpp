@@ -4,6 +4,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -21,6 +22,10 @@
 #include "foothold/core/error.hpp"
 #include "foothold/mapping/heightfield_raycaster.hpp"
 #include "json_fields.hpp"
+
+#ifndef FOOTHOLD_SOURCE_DIR
+#define FOOTHOLD_SOURCE_DIR ""
+#endif
 
 namespace foothold {
 namespace {
@@ -52,7 +57,10 @@ std::unique_ptr<FootholdPlanner> makePlanner(const PlannerSpec& spec, std::uint6
     case PlannerSpec::Kind::kHeuristic:
       return std::make_unique<HeuristicPlanner>(spec.heuristic);
     case PlannerSpec::Kind::kLearned:
-      if (!spec.surface) throw InputError("planner: the learned planner needs a decision surface");
+      if (spec.model) return std::make_unique<SlipModelSelector>(spec.model, spec.selector);
+      if (!spec.surface) {
+        throw InputError("planner: the learned planner needs a decision surface or a slip model");
+      }
       return std::make_unique<FootholdSelector>(spec.surface, spec.selector);
   }
   throw InputError("planner: unknown kind");
@@ -256,15 +264,33 @@ PlannerSpec parsePlannerSpec(std::string_view text) {
   } else if (text == "heuristic") {
     spec.kind = PlannerSpec::Kind::kHeuristic;
   } else {
-    const std::filesystem::path path{std::string(text)};
+    const std::filesystem::path path =
+        text == "learned" ? defaultLearnedModelPath() : std::filesystem::path{std::string(text)};
     if (path.extension() != ".json") {
       throw InputError("planner: '" + std::string(text) +
-                       "' is not nominal, random, heuristic or a decision-surface .json file");
+                       "' is not nominal, random, heuristic, learned or a decision-surface or "
+                       "slip-model .json file");
+    }
+    if (text == "learned" && !std::filesystem::exists(path)) {
+      throw InputError("planner learned: the default model " + path.string() +
+                       " does not exist (train one with `foothold train --out FILE` and set "
+                       "FOOTHOLD_MODEL, or give the model file as the planner)");
     }
     spec.kind = PlannerSpec::Kind::kLearned;
-    spec.surface = std::make_shared<const DecisionSurface>(DecisionSurface::load(path));
+    if (modelFileKind(path) == kSlipModelKind) {
+      spec.model = std::make_shared<const SlipModel>(loadSlipModel(path));
+    } else {
+      spec.surface = std::make_shared<const DecisionSurface>(DecisionSurface::load(path));
+    }
   }
   return spec;
+}
+
+std::filesystem::path defaultLearnedModelPath() {
+  if (const char* env = std::getenv("FOOTHOLD_MODEL"); env != nullptr && *env != '\0') {
+    return std::filesystem::path(env);
+  }
+  return std::filesystem::path(FOOTHOLD_SOURCE_DIR) / "models" / "learned.json";
 }
 
 std::string_view toString(MapSource source) noexcept {

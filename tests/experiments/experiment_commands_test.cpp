@@ -61,9 +61,53 @@ TEST_F(ExperimentCommands, BadInputExitsTwo) {
   for (const std::string args :
        {"collect --strategy grid --out x.csv", "collect --strategy random --shard 3/2 --out x.csv",
         "collect --strategy primitives --heights 0.01,0.09 --out x.csv",
-        "evaluate --samples-random only.csv --out d", "scenario hills --out d"}) {
+        "evaluate --samples-random only.csv --out d", "scenario hills --out d",
+        "collect --strategy random --trials 0 --out x.csv",
+        "collect --strategy families --families stones,pits --out x.csv"}) {
     const auto r = runCli(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+  }
+}
+
+// The training pipeline end to end on a tiny plan: four family scenes, a fixed
+// learner, two folds; the model records its validation, command and data
+// digest, a rerun reuses the data and gives the same file, and the model
+// walks as a planner.
+TEST_F(ExperimentCommands, TrainWritesAValidatedModelThatWalks) {
+  const fs::path model = dir_ / "model.json";
+  const std::string args = "train --out " + model.string() +
+                           " --sources families --family-trials 4 --basis hinge --knots 2 "
+                           "--lambda 0.1 --folds 2 --jobs 2";
+  const auto r = runCli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("held-out r2"), std::string::npos) << r.output;
+  ASSERT_TRUE(fs::exists(model));
+  EXPECT_TRUE(fs::exists(dir_ / "model.data" / "samples-families.csv"));
+  const auto doc = nlohmann::json::parse(readFile(model));
+  EXPECT_EQ(doc["kind"], "foothold.slip_model");
+  ASSERT_TRUE(doc["validation"].is_object());
+  EXPECT_EQ(doc["validation"]["folds"], 2);
+  EXPECT_GT(doc["validation"]["n"].get<int>(), 10);
+  EXPECT_NE(doc["training"]["command"].get<std::string>().find("--family-trials 4"),
+            std::string::npos);
+  EXPECT_EQ(doc["training"]["data_digest"].get<std::string>().rfind("fnv1a64:", 0), 0U);
+
+  const std::string first = readFile(model);
+  const auto again = runCli(args);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(readFile(model), first);
+
+  const auto walk = runCli("walk --kind rough --terrain-seed 3 --path 'forward 0.1' --planner " +
+                           model.string() + " --out " + (dir_ / "walk").string());
+  ASSERT_EQ(walk.exit_code, 0) << walk.output;
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "walk" / "summary.json"));
+  EXPECT_EQ(summary["planner"], "learned");
+
+  for (const std::string bad :
+       {"train --out x.json --family-trials 0", "train --out x.json --sources grid",
+        "train --out x.json --basis spline", "train --out x.json --folds 1 --sources families"}) {
+    const auto b = runCli(bad);
+    EXPECT_EQ(b.exit_code, 2) << bad << "\n" << b.output;
   }
 }
 

@@ -11,6 +11,7 @@
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/sample_collector.hpp"
 #include "foothold/experiments/sample_journal.hpp"
+#include "foothold/features/terrain_descriptors.hpp"
 #include "foothold/learning/sample_set.hpp"
 
 namespace foothold {
@@ -51,9 +52,12 @@ TEST_F(SampleCollection, RandomStrategyGivesOneSamplePerSearchedStanceWithItsOri
   const SampleSet set = loadSampleSet(
       dir_ / "r.csv", {TerrainInput::kK1, TerrainInput::kK2, TerrainInput::kK3, TerrainInput::kK4});
   ASSERT_EQ(set.size(), s.samples);
-  const std::vector<std::string> expected{
+  std::vector<std::string> expected{
       "trial",    "leg",      "stance",        "terrain_seed",     "run_seed",        "target_x",
       "target_y", "target_z", "slip_distance", "sliding_distance", "intended_motion", "fell"};
+  // Then the terrain descriptors of the cell, in their fixed order.
+  for (std::string_view name : descriptorNames())
+    expected.emplace_back(name);
   EXPECT_EQ(set.label_names, expected);
   for (const Sample& sample : set.samples) {
     EXPECT_GE(sample.slip, 0.0);

@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -13,21 +12,17 @@
 #include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/progress_line.hpp"
 #include "foothold/experiments/sample_collection.hpp"
 #include "foothold/experiments/sample_journal.hpp"
 #include "foothold/learning/csv_table.hpp"
+#include "foothold/terrain/terrain_family.hpp"
 
 namespace foothold::cli {
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void onInterrupt(int /*signal*/) {
-  g_interrupted.store(true);
-}
 
 struct CollectOptions {
   std::string strategy;
@@ -41,6 +36,7 @@ struct CollectOptions {
   double distance = 0.0;
   std::string heights;
   std::string yaws_deg;
+  std::string families;
   std::string out;
 };
 
@@ -68,6 +64,18 @@ void runCollect(const CollectOptions& o) {
   }
   if (!o.heights.empty()) protocol.primitives.heights = parseList(o.heights, "--heights");
   if (!o.yaws_deg.empty()) protocol.primitives.yaws_deg = parseList(o.yaws_deg, "--yaws-deg");
+  if (!o.families.empty()) {
+    protocol.families.families.clear();
+    std::stringstream in(o.families);
+    std::string item;
+    while (std::getline(in, item, ','))
+      protocol.families.families.push_back(parseTerrainFamily(item));
+    // The default trial count follows the families chosen.
+    if (o.trials == 0 && protocol.strategy == CollectionStrategy::kFamilies) {
+      protocol.trials = 0;
+      if (o.quick) protocol.trials = 2 * protocol.families.families.size();
+    }
+  }
 
   CollectionOptions options;
   options.out = o.out;
@@ -75,7 +83,6 @@ void runCollect(const CollectOptions& o) {
   options.shard = parseShard(o.shard);
   options.resume = o.resume;
   options.stop_after = o.stop_after;
-  options.stop = &g_interrupted;
   const bool terminal = ::isatty(::fileno(stderr)) != 0;
   ProgressLine line(terminal ? &std::cerr : nullptr,
                     fmt::format("collect {} {}", o.strategy, options.shard.text()));
@@ -83,30 +90,20 @@ void runCollect(const CollectOptions& o) {
     line.update(p.done, p.total, p.resumed, fmt::format("{} samples", p.samples));
   };
 
-  g_interrupted.store(false);
-  auto previous = std::signal(SIGINT, onInterrupt);
-  auto previous_term = std::signal(SIGTERM, onInterrupt);
-  CollectionSummary s;
-  try {
-    s = collectSamples(protocol, options);
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    std::signal(SIGTERM, previous_term);
-    throw;
-  }
-  std::signal(SIGINT, previous);
-  std::signal(SIGTERM, previous_term);
+  const InterruptFlag interrupt;
+  options.stop = interrupt.flag();
+  const CollectionSummary s = collectSamples(protocol, options);
   line.finish();
 
   const std::string failed =
-      s.failed_trials.empty() ? "" : fmt::format(", {} diverged", s.failed_trials.size());
+      s.failed_trials.empty() ? "" : fmt::format(", {} failed", s.failed_trials.size());
   if (!s.complete) {
     std::cout << fmt::format(
         "collect {}: stopped after {} of {} trials ({} resumed{}), {} samples so far; continue "
         "with the same options and --resume (journal {})\n",
         o.strategy, s.resumed + s.ran, s.trials, s.resumed, failed, s.samples,
         sampleJournalPath(o.out).string());
-    if (g_interrupted.load()) {
+    if (interrupt.raised()) {
       // Exit as interrupted, the shell's convention.
       std::cout << std::flush;
       std::signal(SIGINT, SIG_DFL);
@@ -129,16 +126,19 @@ void addCollectCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "collect",
       "Collect slip samples in simulation: random footholds on random rough terrains "
-      "(--strategy random), or the seven ground primitives at every height and yaw under each "
-      "tripod's feet (--strategy primitives). Trials run in parallel; the samples are the same "
-      "for any --jobs. Writes OUT (K1,K2,K3,K4,slip + descriptive columns) and OUT.json (the "
-      "protocol); OUT.journal while running (--resume continues it). See docs/experiments.md.");
-  sub->add_option("--strategy", options->strategy, "random or primitives.")
+      "(--strategy random), the seven ground primitives at every height and yaw under each "
+      "tripod's feet (--strategy primitives), or random footholds on fresh scenes of every "
+      "terrain family with failures labelled (--strategy families). Trials run in parallel; the "
+      "samples are the same for any --jobs. Writes OUT (K1,K2,K3,K4,slip, descriptive columns "
+      "and the terrain descriptors) and OUT.json (the protocol); OUT.journal while running "
+      "(--resume continues it). See docs/experiments.md.");
+  sub->add_option("--strategy", options->strategy, "random, primitives or families.")
       ->required()
-      ->check(CLI::IsMember({"random", "primitives"}));
+      ->check(CLI::IsMember({"random", "primitives", "families"}));
   sub->add_option("--trials", options->trials,
-                  "Number of trials (default: random 100 walks; primitives one sweep, 560; more "
-                  "repeats the sweep with new random offsets).");
+                  "Number of trials (default: random 100 walks; primitives one sweep, 560, more "
+                  "repeats the sweep with new random offsets; families 10 per family).")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).");
   sub->add_option("--seed", options->seed, "Base seed of the protocol (default 1).");
   sub->add_option("--shard", options->shard,
@@ -147,7 +147,9 @@ void addCollectCommand(CLI::App& app) {
   sub->add_flag("--resume", options->resume, "Continue an interrupted run from OUT.journal.");
   sub->add_flag("--quick", options->quick,
                 "The small protocol of `reproduce --quick` (random: 24 walks of 0.4 m; "
-                "primitives: heights 0,2,4 cm, yaws 0,90,180,270 deg).");
+                "primitives: heights 0,2,4 cm, yaws 0,90,180,270 deg; families: 2 per family).");
+  sub->add_option("--families", options->families,
+                  "Families strategy: the terrain families, comma-separated (default all).");
   sub->add_option("--distance", options->distance,
                   "Walk length per trial [m] (default: random 0.5, primitives 0.08).");
   sub->add_option("--heights", options->heights,

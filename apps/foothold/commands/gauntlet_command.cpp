@@ -99,8 +99,13 @@ void runGauntletCommand(const GauntletCommandOptions& o) {
       if (!o.surface.empty()) {
         planner.spec = parsePlannerSpec(o.surface);
         if (planner.spec.kind != PlannerSpec::Kind::kLearned) {
-          throw InputError("--surface: '" + o.surface + "' is not a decision-surface .json file");
+          throw InputError("--surface: '" + o.surface +
+                           "' is not a decision-surface or slip-model .json file");
         }
+      } else if (std::filesystem::exists(defaultLearnedModelPath())) {
+        planner.spec = parsePlannerSpec("learned");
+        std::cout << "gauntlet: the learned planner uses " << defaultLearnedModelPath().string()
+                  << '\n';
       } else {
         std::cout << "gauntlet: learning the learned planner's surface (quick primitive "
                      "collection) into "
@@ -170,8 +175,9 @@ void addGauntletCommand(CLI::App& app) {
                   "Comma-separated planners among nominal, random, heuristic, learned (default: "
                   "all four).");
   sub->add_option("--surface", options->surface,
-                  "Decision surface of the learned planner (default: learn primitives-K1K2K3 "
-                  "from the quick primitive collection into OUT/learned first).");
+                  "Decision surface or slip model of the learned planner (default: the shipped "
+                  "model, $FOOTHOLD_MODEL or models/learned.json; without one, learn "
+                  "primitives-K1K2K3 from the quick primitive collection into OUT/learned).");
   sub->add_option("--map-source", options->map_source,
                   "truth (default) or sensor: what every planner reads.");
   sub->add_option("--robot", options->robot,

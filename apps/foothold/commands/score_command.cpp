@@ -13,10 +13,12 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/experiments/walk_run.hpp"
 #include "foothold/grid/map_io.hpp"
 #include "foothold/selection/baseline_planners.hpp"
 #include "foothold/selection/foothold_selector.hpp"
 #include "foothold/selection/score_table.hpp"
+#include "foothold/selection/slip_model_selector.hpp"
 
 namespace foothold::cli {
 namespace {
@@ -49,14 +51,20 @@ std::unique_ptr<FootholdPlanner> makePlanner(const ScoreOptions& o) {
                      " exclude each other (a surface means the learned selector)");
   }
   if (kind == "learned") {
-    if (o.surface.empty()) throw InputError("--selector learned needs --surface");
+    // Without --surface: the shipped model.
+    const std::filesystem::path file =
+        o.surface.empty() ? defaultLearnedModelPath() : std::filesystem::path(o.surface);
     SelectorParams params;
     params.window = o.window;
     params.k = o.k;
     params.q_max = o.q_max;
     params.certainty = certainty;
+    if (modelFileKind(file) == kSlipModelKind) {
+      return std::make_unique<SlipModelSelector>(
+          std::make_shared<const SlipModel>(loadSlipModel(file)), params);
+    }
     return std::make_unique<FootholdSelector>(
-        std::make_shared<const DecisionSurface>(DecisionSurface::load(o.surface)), params);
+        std::make_shared<const DecisionSurface>(DecisionSurface::load(file)), params);
   }
   if (kind == "nominal") return std::make_unique<NominalPlanner>(o.window);
   if (kind == "random") {
@@ -145,7 +153,10 @@ void addScoreCommand(CLI::App& app) {
                                                "Cell side [m] (overrides the sidecar).");
   options->origin_option = sub->add_option("--origin", options->origin,
                                            "Centre x,y of cell (0,0) [m] (overrides the sidecar).");
-  sub->add_option("--surface", options->surface, "Decision surface (.json from `learn`).");
+  sub->add_option("--surface", options->surface,
+                  "Decision surface (.json from `learn`) or slip model (.json from `train`); "
+                  "default with --selector learned: the shipped model ($FOOTHOLD_MODEL or "
+                  "models/learned.json).");
   sub->add_option("--selector", options->selector,
                   "Baseline planner instead of a surface: nominal, random or heuristic.");
   sub->add_option("--nominal", options->nominal, "Nominal foothold x,y [m].")->required();

@@ -180,7 +180,8 @@ void addWalkCommand(CLI::App& app) {
       "on one build. Without it the run is non-deterministic and its seed is reported.");
   sub->add_option(
       "--planner", options->planner,
-      "nominal, random, heuristic, or a decision-surface .json file (default nominal).");
+      "nominal, random, heuristic, learned (the shipped model: $FOOTHOLD_MODEL or "
+      "models/learned.json), or a decision-surface or slip-model .json file (default nominal).");
   options->path_option =
       sub->add_option("--path", options->path,
                       "Segments separated by ';': forward|back|left|right D [m], turn A [deg, + = "

@@ -17,6 +17,15 @@
 // has the reasons (two tripods in separate trials: same-side neighbours of the
 // two tripods are only 9.5 cm apart, less than two footprints).
 //
+// families: trial t walks a fresh scene of terrain family t mod F
+// (terrain_family.hpp: stepping stones, rubble, pits, slopes, ...) along the
+// scene's own path with the random planner, so the data cover every kind of
+// ground the terrain-family benchmark knows, from scene seeds that benchmark
+// never uses. Its samples also label failures: a stance whose search found
+// no supported foothold, and every stance that touched down within
+// fall_window before a fall, get the slip label failure_slip (a documented
+// cost above any measured slip), so that a learner sees what a walk lost.
+//
 // The protocol is plain data with a canonical JSON description: two sample
 // files are parts of the same experiment exactly when their descriptions are
 // equal (merge refuses anything else).
@@ -32,15 +41,16 @@
 #include "foothold/selection/baseline_planners.hpp"
 #include "foothold/terrain/ground_primitive.hpp"
 #include "foothold/terrain/rough_terrain.hpp"
+#include "foothold/terrain/terrain_family.hpp"
 
 namespace foothold {
 
 /// How the robot collects slip samples.
-enum class CollectionStrategy { kRandom, kPrimitives };
+enum class CollectionStrategy { kRandom, kPrimitives, kFamilies };
 
-/// "random" / "primitives".
+/// "random" / "primitives" / "families".
 [[nodiscard]] std::string_view toString(CollectionStrategy strategy) noexcept;
-/// Parses "random" / "primitives"; InputError naming the text otherwise.
+/// Parses "random" / "primitives" / "families"; InputError naming the text otherwise.
 [[nodiscard]] CollectionStrategy parseCollectionStrategy(std::string_view text);
 
 /// The random-terrain strategy.
@@ -79,6 +89,22 @@ struct PrimitiveStrategyParams {
   [[nodiscard]] std::size_t configurationCount() const noexcept;
 };
 
+/// The terrain-family strategy.
+struct FamilyStrategyParams {
+  /// Families walked, trial t walking families[t mod size] (default all, in
+  /// kAllTerrainFamilies order).
+  std::vector<TerrainFamily> families{kAllTerrainFamilies.begin(), kAllTerrainFamilies.end()};
+  /// Slip label of a failed stance [-], (0, 100]; default 1.0, above every
+  /// slip the random planner measured on rough ground (at most 0.64).
+  double failure_slip = 1.0;
+  /// A stance that touched down at most this long before a fall is a
+  /// failure [s], [0, 10]; default 1.0, one gait cycle.
+  double fall_window = 1.0;
+};
+
+/// The family of trial `trial` (families[trial mod size]).
+[[nodiscard]] TerrainFamily familyOfTrial(const FamilyStrategyParams& params, std::size_t trial);
+
 /// One configuration of the primitive sweep.
 struct PrimitiveConfiguration {
   PrimitiveKind kind = PrimitiveKind::kFlat;
@@ -98,10 +124,12 @@ struct CollectionProtocol {
   CollectionStrategy strategy = CollectionStrategy::kRandom;
   /// Base seed: every trial's seeds derive from (seed, trial) only.
   std::uint64_t seed = 1;
-  /// Number of trials; 0 = the default (random: 100; primitives: one sweep).
+  /// Number of trials; 0 = the default (random: 100; primitives: one sweep;
+  /// families: 10 per family).
   std::size_t trials = 0;
   RandomStrategyParams random;
   PrimitiveStrategyParams primitives;
+  FamilyStrategyParams families;
   /// The random planner's window and certainty tests (default 15 × 15).
   RandomPlannerParams planner;
 
@@ -113,7 +141,7 @@ struct CollectionProtocol {
 
 /// The protocol of `strategy` with its defaults; `quick` shrinks it for the
 /// ten-minute reproduction (random: 24 trials of 0.4 m; primitives: heights
-/// 0, 2, 4 cm and yaws 0, 90, 180, 270°).
+/// 0, 2, 4 cm and yaws 0, 90, 180, 270°; families: 2 per family).
 [[nodiscard]] CollectionProtocol defaultCollectionProtocol(CollectionStrategy strategy,
                                                            bool quick = false);
 

@@ -16,14 +16,15 @@ namespace foothold {
 /// What a derived seed is for. The values are part of the file formats'
 /// meaning (a sample file records trial seeds): never renumber them.
 enum class SeedStream : std::uint64_t {
-  kCollectionTerrain = 1,  ///< the rough terrain of a random-strategy collection trial
-  kCollectionRun = 2,      ///< the walk of a collection trial (noise, solver, random planner)
-  kCollectionProbe = 3,    ///< the probe walk that finds the primitives' footholds
-  kEvaluationTerrain = 4,  ///< the rough terrain of evaluation run r (Fig. 7)
-  kEvaluationRun = 5,      ///< the walk of evaluation run r
-  kScenarioRun = 6,        ///< the walks of the rocky scenario (Figs. 8–10)
-  kGauntletTerrain = 7,    ///< scene i of every family of the terrain-family benchmark
-  kGauntletRun = 8,        ///< walk i of the terrain-family benchmark (every planner)
+  kCollectionTerrain = 1,      ///< the rough terrain of a random-strategy collection trial
+  kCollectionRun = 2,          ///< the walk of a collection trial (noise, solver, random planner)
+  kCollectionProbe = 3,        ///< the probe walk that finds the primitives' footholds
+  kEvaluationTerrain = 4,      ///< the rough terrain of evaluation run r (Fig. 7)
+  kEvaluationRun = 5,          ///< the walk of evaluation run r
+  kScenarioRun = 6,            ///< the walks of the rocky scenario (Figs. 8–10)
+  kGauntletTerrain = 7,        ///< scene i of every family of the terrain-family benchmark
+  kGauntletRun = 8,            ///< walk i of the terrain-family benchmark (every planner)
+  kCollectionFamilyScene = 9,  ///< the scene of a families-strategy collection trial
 };
 
 /// SplitMix64's finaliser: a bijection of 64-bit words with good avalanche.

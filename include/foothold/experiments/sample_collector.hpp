@@ -6,13 +6,17 @@
 // from many threads at once. A trial's samples are CSV records of the
 // collector's columns — K1,K2,K3,K4,slip first (sample_set.hpp), then
 // descriptive columns that say where each sample came from, so that any
-// trial can be replayed (docs/experiments.md lists them).
+// trial can be replayed, and last the terrain descriptors of the cell
+// (terrain_descriptors.hpp) for learners beyond K1..K4 (docs/experiments.md
+// lists them).
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "foothold/experiments/collection_protocol.hpp"
@@ -35,6 +39,13 @@ struct TrialSamples {
   /// the trial then has no rows. It is a result, reproducible from the seed.
   std::string error;
 };
+
+/// How a searched stance of a families-strategy walk failed: "no_support"
+/// when its search found no acceptable foothold, "fall" when the walk fell
+/// and the stance touched down within `fall_window` [s] before the fall (at
+/// or before it), "none" otherwise.
+[[nodiscard]] std::string_view stanceFailure(const StanceRecord& stance, const WalkResult& walk,
+                                             double fall_window) noexcept;
 
 /// Runs the trials of one protocol.
 class SampleCollector {
@@ -64,6 +75,9 @@ class SampleCollector {
                                                    const WalkResult& result) const;
   [[nodiscard]] TrialSamples samplesFromPrimitiveWalk(std::size_t trial, const WalkSetup& setup,
                                                       const WalkResult& result) const;
+  [[nodiscard]] TrialSamples samplesFromFamilyWalk(std::size_t trial, const WalkSetup& setup,
+                                                   const WalkResult& result) const;
+  [[nodiscard]] std::uint64_t familySceneSeed(std::size_t trial) const;
 
   CollectionProtocol protocol_;
   std::vector<std::string> columns_;

@@ -39,11 +39,13 @@
 #include "foothold/features/terrain_coefficients.hpp"
 #include "foothold/grid/grid.hpp"
 #include "foothold/learning/decision_surface.hpp"
+#include "foothold/learning/slip_model.hpp"
 #include "foothold/mapping/elevation_map.hpp"
 #include "foothold/mapping/structured_light_sensor.hpp"
 #include "foothold/robot/hexapod_model.hpp"
 #include "foothold/selection/baseline_planners.hpp"
 #include "foothold/selection/foothold_selector.hpp"
+#include "foothold/selection/slip_model_selector.hpp"
 #include "foothold/sim/hexapod_simulation.hpp"
 #include "foothold/sim/simulation_params.hpp"
 
@@ -53,17 +55,24 @@ namespace foothold {
 struct PlannerSpec {
   enum class Kind { kNominal, kRandom, kHeuristic, kLearned };
   Kind kind = Kind::kNominal;
-  /// The decision surface of kLearned (required for it).
+  /// The decision surface of kLearned (the paper's selector), or
   std::shared_ptr<const DecisionSurface> surface;
+  /// the descriptor model of kLearned (SlipModelSelector); one of the two is
+  /// required for it, and the model wins when both are set.
+  std::shared_ptr<const SlipModel> model;
   SelectorParams selector;     ///< kLearned
   RandomPlannerParams random;  ///< kRandom (its generator is seeded from the run seed)
   HeuristicParams heuristic;   ///< kHeuristic
   int nominal_window = 15;     ///< kNominal: cells per side of the labelled window
 };
 
-/// "nominal", "random", "heuristic", or the path of a decision-surface JSON
-/// file (loaded; kLearned). InputError for anything else.
+/// "nominal", "random", "heuristic", "learned" (the shipped default model,
+/// defaultLearnedModelPath()), or the path of a decision-surface or
+/// slip-model JSON file (loaded; kLearned). InputError for anything else.
 [[nodiscard]] PlannerSpec parsePlannerSpec(std::string_view text);
+/// The model `--planner learned` loads: $FOOTHOLD_MODEL when set, else
+/// models/learned.json of the source tree.
+[[nodiscard]] std::filesystem::path defaultLearnedModelPath();
 /// "nominal", "random", "heuristic", "learned".
 [[nodiscard]] std::string_view toString(PlannerSpec::Kind kind) noexcept;
 

@@ -1,0 +1,132 @@
+// `foothold train`: make a learned planner's slip model from the simulator
+// alone (collection on every terrain family and the paper's two strategies,
+// grouped cross-validation, fit, file). The pipeline is
+// foothold::trainSlipModel (experiments).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "foothold/core/error.hpp"
+#include "foothold/experiments/model_training.hpp"
+
+namespace foothold::cli {
+namespace {
+
+struct TrainOptions {
+  std::string out;
+  std::string work_dir;
+  std::uint64_t seed = 1;
+  int jobs = 0;
+  bool quick = false;
+  std::size_t family_trials = 0;
+  std::string sources = "families";
+  std::string basis;
+  int degree = 2;
+  int knots = 6;
+  bool interactions = false;
+  double lambda = 1e-2;
+  int folds = 5;
+  std::uint64_t cv_seed = 1;
+};
+
+std::string commandLine(const TrainOptions& o) {
+  std::string line = fmt::format(
+      "foothold train --out {} --seed {} --sources {} --folds {} "
+      "--cv-seed {}",
+      o.out, o.seed, o.sources, o.folds, o.cv_seed);
+  if (o.quick) line += " --quick";
+  if (o.family_trials > 0) line += fmt::format(" --family-trials {}", o.family_trials);
+  if (!o.basis.empty()) {
+    line += fmt::format(" --basis {} --degree {} --knots {} --lambda {}{}", o.basis, o.degree,
+                        o.knots, o.lambda, o.interactions ? " --interactions" : "");
+  }
+  return line;
+}
+
+void runTrain(const TrainOptions& o) {
+  ModelTrainingOptions options;
+  options.out = o.out;
+  options.work_dir = o.work_dir;
+  options.seed = o.seed;
+  options.jobs = o.jobs;
+  options.quick = o.quick;
+  options.family_trials = o.family_trials;
+  options.sources.clear();
+  std::stringstream in(o.sources);
+  std::string item;
+  while (std::getline(in, item, ','))
+    options.sources.push_back(parseCollectionStrategy(item));
+  if (!o.basis.empty()) {
+    SlipModelOptions model;
+    model.basis = o.basis == "polynomial" ? SlipBasisKind::kPolynomial : SlipBasisKind::kHinge;
+    model.degree = o.degree;
+    model.knots = o.knots;
+    model.interactions = o.interactions;
+    model.ridge_lambda = o.lambda;
+    options.model = model;
+  }
+  options.validation.folds = o.folds;
+  options.validation.seed = o.cv_seed;
+  options.command = commandLine(o);
+  options.log = &std::cout;
+  options.progress = ::isatty(::fileno(stderr)) != 0 ? &std::cerr : nullptr;
+
+  const InterruptFlag interrupt;
+  options.stop = interrupt.flag();
+  const ModelTrainingResult r = trainSlipModel(options);
+  std::cout << fmt::format("train: collection {:.1f} s, learning {:.1f} s, data {}\n",
+                           r.collection_time, r.learning_time, r.data_digest);
+}
+
+}  // namespace
+
+void addTrainCommand(CLI::App& app) {
+  auto options = std::make_shared<TrainOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "train",
+      "Train the learned planner's slip model from simulation alone: collect slip samples with "
+      "random footholds on fresh scenes of every terrain family (failures labelled; with "
+      "--sources also the paper's random-terrain and primitive strategies), choose the "
+      "learner's basis and ridge "
+      "penalty by cross-validation on held-out trials (unless --basis is given), fit on all of "
+      "it and write OUT with its validation, its command and the digest of its data. Complete "
+      "collections in the work directory are reused; an interrupted one resumes. Use the model "
+      "with --planner OUT, or as the default of --planner learned through $FOOTHOLD_MODEL. See "
+      "docs/learning.md.");
+  sub->add_option("--out", options->out, "The model file (JSON).")->required();
+  sub->add_option("--work-dir", options->work_dir,
+                  "Where the sample files go (default: OUT without .json, plus .data).");
+  sub->add_option("--seed", options->seed, "Base seed of every collection (default 1).");
+  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--quick", options->quick,
+                "The small collection protocols (families 3 per family; a test-sized run).");
+  sub->add_option("--family-trials", options->family_trials,
+                  "Trials of the families collection (default 30 per family, 300).")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--sources", options->sources,
+                  "Collections pooled, comma-separated from families, random, primitives "
+                  "(default families).");
+  sub->add_option("--basis", options->basis,
+                  "Fix the learner instead of searching: hinge or polynomial.")
+      ->check(CLI::IsMember({"hinge", "polynomial"}));
+  sub->add_option("--degree", options->degree, "With --basis polynomial: degree 1..3 (default 2).");
+  sub->add_option("--knots", options->knots, "With --basis hinge: knots per input (default 6).");
+  sub->add_flag("--interactions", options->interactions,
+                "With --basis hinge: add the pairwise products of the inputs.");
+  sub->add_option("--lambda", options->lambda, "With --basis: ridge penalty (default 0.01).");
+  sub->add_option("--folds", options->folds,
+                  "Cross-validation folds, by trial (default 5; at least 2).");
+  sub->add_option("--cv-seed", options->cv_seed, "Seed of the fold assignment (default 1).");
+  sub->callback([options] { runTrain(*options); });
+}
+
+}  // namespace foothold::cli

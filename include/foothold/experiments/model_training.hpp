@@ -1,0 +1,85 @@
+// Training the shipped descriptor model: collection, validation, file.
+//
+// `foothold train` runs the whole pipeline that makes a learned planner's
+// model from nothing but the simulator: it collects slip samples with the
+// random planner on fresh scenes of every terrain family (failures labelled,
+// sample_collector.hpp) and with the paper's two strategies (random rough
+// ground and the ground-primitive sweep), pools them — each trial one group,
+// so cross-validation never splits a walk — chooses the learner's basis and
+// ridge penalty by grouped k-fold cross-validation on held-out trials, fits
+// the chosen model on everything, and writes it with its validation, the
+// command that made it and a digest of its training data
+// (docs/learning.md, "Slip models"). Collections already complete in the
+// work directory are reused, and an interrupted one resumes.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foothold/experiments/collection_protocol.hpp"
+#include "foothold/learning/slip_model.hpp"
+#include "foothold/learning/slip_model_search.hpp"
+
+namespace foothold {
+
+/// The inputs of the shipped model: every terrain descriptor except the map
+/// certainty (constant on the ground-truth maps the data are collected on),
+/// then K3 (the touch-down angle, which no descriptor carries).
+[[nodiscard]] std::vector<std::string> defaultModelInputs();
+
+/// What to train.
+struct ModelTrainingOptions {
+  std::filesystem::path out;       ///< the model file (JSON)
+  std::filesystem::path work_dir;  ///< sample files (default: OUT without extension + ".data")
+  std::uint64_t seed = 1;          ///< base seed of every collection
+  int jobs = 0;                    ///< worker threads; 0 = one per core
+  bool quick = false;              ///< the small protocols (a test-sized run)
+  /// Collections pooled, any of families, random, primitives (default all three).
+  std::vector<CollectionStrategy> sources{
+      CollectionStrategy::kFamilies, CollectionStrategy::kRandom, CollectionStrategy::kPrimitives};
+  std::size_t family_trials = 0;  ///< 0 = the protocol's default
+  std::vector<std::string> inputs = defaultModelInputs();
+  /// The learner's settings; empty = chosen by cross-validation over
+  /// defaultSlipModelGrid().
+  std::optional<SlipModelOptions> model;
+  CrossValidationOptions validation{.folds = 5, .group_by = "group", .seed = 1};
+  std::string command;               ///< recorded in the file
+  std::ostream* log = nullptr;       ///< stage lines (nullptr: quiet)
+  std::ostream* progress = nullptr;  ///< the collections' progress line (a terminal; nullptr: none)
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// What the training did.
+struct ModelTrainingResult {
+  SlipModel model;
+  std::optional<SlipModelSearch> search;  ///< when the settings were searched
+  std::size_t samples = 0;                ///< rows the model was fitted on
+  std::size_t failures = 0;               ///< of them, labelled failures
+  std::size_t groups = 0;                 ///< trials
+  std::string data_digest;                ///< of the pooled sample files
+  double collection_time = 0.0;           ///< [s]
+  double learning_time = 0.0;             ///< [s]
+};
+
+/// Runs the pipeline and writes the model atomically. InputError for bad
+/// options, a collection stopped early (resumable) or a fit that fails.
+[[nodiscard]] ModelTrainingResult trainSlipModel(const ModelTrainingOptions& options);
+
+/// The pooled training set of sample files collected by `strategies` (one
+/// each, same order): columns `group` ("<strategy>:<trial>"), `failure`
+/// ("none" where the file has no such column) and `inputs`. InputError on a
+/// missing column.
+[[nodiscard]] SampleSet poolTrainingSamples(const std::vector<std::filesystem::path>& files,
+                                            const std::vector<CollectionStrategy>& strategies,
+                                            const std::vector<std::string>& inputs);
+
+/// FNV-1a (64 bit) over the bytes of `files` in order, as 16 hex digits.
+[[nodiscard]] std::string fileDigest(const std::vector<std::filesystem::path>& files);
+
+}  // namespace foothold

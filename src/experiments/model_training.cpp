@@ -1,0 +1,185 @@
+#include "foothold/experiments/model_training.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iterator>
+#include <ostream>
+#include <string_view>
+
+#include "foothold/core/error.hpp"
+#include "foothold/experiments/fig7_pipeline.hpp"
+#include "foothold/features/terrain_descriptors.hpp"
+#include "foothold/learning/sample_set.hpp"
+
+namespace foothold {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+bool isCoefficientName(std::string_view name) {
+  return name == "K1" || name == "K2" || name == "K3" || name == "K4";
+}
+
+std::size_t labelColumn(const SampleSet& set, std::string_view name) {
+  const auto it = std::find(set.label_names.begin(), set.label_names.end(), name);
+  return it == set.label_names.end() ? set.label_names.size()
+                                     : static_cast<std::size_t>(it - set.label_names.begin());
+}
+
+void say(std::ostream* log, const std::string& line) {
+  if (log != nullptr) *log << line << '\n' << std::flush;
+}
+
+}  // namespace
+
+std::vector<std::string> defaultModelInputs() {
+  std::vector<std::string> inputs;
+  for (std::string_view name : descriptorNames()) {
+    if (name != "certainty") inputs.emplace_back(name);
+  }
+  inputs.emplace_back("K3");
+  return inputs;
+}
+
+std::string fileDigest(const std::vector<std::filesystem::path>& files) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (const std::filesystem::path& path : files) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path.string() + ": cannot read");
+    char buffer[1 << 16];
+    while (in) {
+      in.read(buffer, sizeof buffer);
+      for (std::streamsize i = 0; i < in.gcount(); ++i) {
+        hash ^= static_cast<unsigned char>(buffer[i]);
+        hash *= 0x100000001b3ULL;
+      }
+    }
+  }
+  return fmt::format("fnv1a64:{:016x}", hash);
+}
+
+SampleSet poolTrainingSamples(const std::vector<std::filesystem::path>& files,
+                              const std::vector<CollectionStrategy>& strategies,
+                              const std::vector<std::string>& inputs) {
+  if (files.size() != strategies.size()) {
+    throw InputError("training: one strategy per sample file is needed");
+  }
+  SampleSet pooled;
+  pooled.label_names = {"group", "failure"};
+  for (const std::string& name : inputs) {
+    if (!isCoefficientName(name)) pooled.label_names.push_back(name);
+  }
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    const SampleSet set = loadSampleSet(files[f], {});
+    const std::size_t width = set.label_names.size();
+    const std::size_t trial = labelColumn(set, "trial");
+    if (trial == width) throw InputError(files[f].string() + ": no column 'trial'");
+    const std::size_t failure = labelColumn(set, "failure");
+    std::vector<std::size_t> columns;
+    for (std::size_t c = 2; c < pooled.label_names.size(); ++c) {
+      const std::size_t column = labelColumn(set, pooled.label_names[c]);
+      if (column == width) {
+        throw InputError(files[f].string() + ": no column '" + pooled.label_names[c] +
+                         "' (collected by an older foothold? collect it again)");
+      }
+      columns.push_back(column);
+    }
+    const std::string prefix = std::string(toString(strategies[f])) + ":";
+    for (std::size_t s = 0; s < set.size(); ++s) {
+      const std::string* row = set.labels.data() + s * width;
+      pooled.samples.push_back(set.samples[s]);
+      pooled.labels.push_back(prefix + row[trial]);
+      pooled.labels.push_back(failure == width ? std::string("none") : row[failure]);
+      for (std::size_t column : columns)
+        pooled.labels.push_back(row[column]);
+    }
+  }
+  return pooled;
+}
+
+ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
+  if (o.out.empty()) throw InputError("train: no output file");
+  if (o.sources.empty()) throw InputError("train: no data source");
+  if (o.jobs < 0) throw InputError("train: jobs must be >= 0 (0 = one per core)");
+  if (o.model) o.model->validate();
+  o.validation.validate();
+  const std::filesystem::path work =
+      o.work_dir.empty() ? std::filesystem::path(o.out).replace_extension(".data") : o.work_dir;
+  std::filesystem::create_directories(work);
+
+  ModelTrainingResult result;
+  std::vector<std::filesystem::path> files;
+  const auto t0 = Clock::now();
+  for (CollectionStrategy strategy : o.sources) {
+    CollectionProtocol protocol = defaultCollectionProtocol(strategy, o.quick);
+    protocol.seed = o.seed;
+    if (strategy == CollectionStrategy::kFamilies) {
+      const std::size_t per_family = o.quick ? 3 : 30;
+      protocol.trials =
+          o.family_trials > 0 ? o.family_trials : per_family * protocol.families.families.size();
+    }
+    const std::filesystem::path path =
+        work / ("samples-" + std::string(toString(strategy)) + ".csv");
+    say(o.log, fmt::format("train: collecting {} ({} trials) into {}", toString(strategy),
+                           protocol.trialCount(), path.string()));
+    (void)collectOrReuse(protocol, path, o.jobs, o.progress, o.stop);
+    files.push_back(path);
+  }
+  result.collection_time = secondsSince(t0);
+
+  const auto t1 = Clock::now();
+  const SampleSet pooled = poolTrainingSamples(files, o.sources, o.inputs);
+  const SlipDataset data = slipDatasetFromSamples(pooled, o.inputs);
+  result.samples = data.rows();
+  const std::size_t failure_column = 1;
+  for (std::size_t row : data.source_rows) {
+    if (pooled.labels[row * pooled.label_names.size() + failure_column] != "none") {
+      ++result.failures;
+    }
+  }
+  const FoldAssignment folds = assignFolds(pooled, o.validation);
+  result.groups = folds.groups;
+  say(o.log, fmt::format("train: {} samples ({} failures, {} left out with an unknown input) "
+                         "from {} trials",
+                         result.samples, result.failures, data.dropped_non_finite, result.groups));
+  SlipModelOptions chosen;
+  SlipModelValidation validation;
+  if (o.model) {
+    chosen = *o.model;
+    const SlipModelCrossValidation cv = crossValidateSlipModel(pooled, data, chosen, o.validation);
+    validation.folds = o.validation.folds;
+    validation.group_by = o.validation.group_by;
+    validation.seed = o.validation.seed;
+    validation.quality = cv.quality;
+    validation.candidates = 1;
+  } else {
+    SlipModelSearch search = searchSlipModel(pooled, data, defaultSlipModelGrid(), o.validation);
+    chosen = search.candidates[search.best].options;
+    validation = search.validation;
+    result.search = std::move(search);
+  }
+  result.data_digest = fileDigest(files);
+  SlipModelProvenance provenance;
+  provenance.command = o.command;
+  provenance.data_digest = result.data_digest;
+  provenance.samples = result.samples;
+  provenance.groups = result.groups;
+  result.model = SlipModel::fit(data, chosen).withValidation(validation).withProvenance(provenance);
+  result.learning_time = secondsSince(t1);
+  saveSlipModel(result.model, o.out);
+  say(o.log, fmt::format("train: {}: held-out r2 {:.3f}, rmse {:.4f}, Spearman {:.3f} (n {}, {} "
+                         "folds by trial) -> {}",
+                         describe(chosen), validation.quality.r2, validation.quality.rmse,
+                         validation.quality.spearman, validation.quality.n, validation.folds,
+                         o.out.string()));
+  return result;
+}
+
+}  // namespace foothold

@@ -1,0 +1,52 @@
+// The shipped model (models/learned.json): it loads, carries its validation
+// and the command that trained it, and is what `--planner learned` selects.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "foothold/core/error.hpp"
+#include "foothold/experiments/model_training.hpp"
+#include "foothold/experiments/walk_run.hpp"
+#include "foothold/selection/slip_model_selector.hpp"
+
+namespace foothold {
+namespace {
+
+const std::filesystem::path kShipped =
+    std::filesystem::path(FOOTHOLD_SOURCE_DIR) / "models" / "learned.json";
+
+TEST(ShippedModel, LoadsWithItsValidationAndProvenance) {
+  ASSERT_TRUE(std::filesystem::exists(kShipped)) << kShipped;
+  EXPECT_EQ(modelFileKind(kShipped), kSlipModelKind);
+  const SlipModel model = loadSlipModel(kShipped);
+  ASSERT_TRUE(model.validation().has_value());
+  const SlipModelValidation& v = *model.validation();
+  EXPECT_GE(v.folds, 2);
+  EXPECT_GT(v.quality.n, 1000U);
+  EXPECT_TRUE(std::isfinite(v.quality.r2));
+  EXPECT_TRUE(std::isfinite(v.quality.rmse));
+  EXPECT_TRUE(std::isfinite(v.quality.spearman));
+  EXPECT_EQ(model.provenance().command.rfind("foothold train --out models/learned.json", 0), 0U)
+      << model.provenance().command;
+  EXPECT_EQ(model.provenance().data_digest.rfind("fnv1a64:", 0), 0U);
+  EXPECT_EQ(model.inputNames(), defaultModelInputs());
+  // Every input is one the selector computes.
+  EXPECT_NO_THROW(SlipModelSelector(std::make_shared<const SlipModel>(model)));
+}
+
+TEST(ShippedModel, IsThePlannerNamedLearned) {
+  ::unsetenv("FOOTHOLD_MODEL");
+  EXPECT_EQ(defaultLearnedModelPath(), kShipped);
+  const PlannerSpec spec = parsePlannerSpec("learned");
+  EXPECT_EQ(spec.kind, PlannerSpec::Kind::kLearned);
+  ASSERT_TRUE(spec.model);
+  ::setenv("FOOTHOLD_MODEL", "/nonexistent/model.json", 1);
+  EXPECT_THROW((void)parsePlannerSpec("learned"), InputError);
+  ::unsetenv("FOOTHOLD_MODEL");
+}
+
+}  // namespace
+}  // namespace foothold
