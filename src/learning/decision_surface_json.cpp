@@ -222,7 +222,7 @@ DecisionSurface DecisionSurface::fromJson(std::string_view text, const std::stri
   json doc;
   try {
     doc = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e309
     throw InputError(source + ": not valid JSON: " + e.what());
   }
   if (!doc.is_object()) throw InputError(source + ": not a decision surface (not a JSON object)");

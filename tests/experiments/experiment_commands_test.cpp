@@ -63,6 +63,7 @@ TEST_F(ExperimentCommands, BadInputExitsTwo) {
         "collect --strategy primitives --heights 0.01,0.09 --out x.csv",
         "evaluate --samples-random only.csv --out d", "scenario hills --out d",
         "collect --strategy random --trials 0 --out x.csv",
+        "collect --strategy random --jobs -1 --out x.csv", "evaluate --jobs -1 --out d",
         "collect --strategy families --families stones,pits --out x.csv"}) {
     const auto r = runCli(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;

@@ -412,6 +412,19 @@ TEST_F(SurfaceJson, RoundTripPredictsBitIdentically) {
   EXPECT_EQ(back.toJson(), surface.toJson());
 }
 
+// A number beyond the range of a double (the JSON library's out_of_range,
+// not a parse error) is bad input like any other defect, not a crash.
+TEST_F(SurfaceJson, ANumberOutOfRangeIsABadInputError) {
+  std::string text = surface.toJson();
+  const std::size_t at = text.find("\"coefficients\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t number = text.find_first_of("-0123456789", text.find('[', at));
+  const std::size_t end = text.find_first_of(",]", number);
+  text.replace(number, end - number, "1e309");
+  const std::string message = errorOf([&] { (void)DecisionSurface::fromJson(text, "s.json"); });
+  EXPECT_NE(message.find("s.json"), std::string::npos) << message;
+}
+
 TEST_F(SurfaceJson, FutureVersionIsAClearError) {
   auto doc = nlohmann::json::parse(surface.toJson());
   doc["format_version"] = kDecisionSurfaceFormatVersion + 1;

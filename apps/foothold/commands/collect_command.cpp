@@ -139,7 +139,8 @@ void addCollectCommand(CLI::App& app) {
                   "Number of trials (default: random 100 walks; primitives one sweep, 560, more "
                   "repeats the sweep with new random offsets; families 10 per family).")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).");
+  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--seed", options->seed, "Base seed of the protocol (default 1).");
   sub->add_option("--shard", options->shard,
                   "Run only part k of n (k/n, 1-based; trials t with t mod n = k-1), for job "

@@ -98,7 +98,8 @@ void addEvaluateCommand(CLI::App& app) {
       "conditions over the same rough terrains, and write OUT/fig7.csv, fig7.json, fig7.png and "
       "OUT/surfaces/*.json. See docs/experiments.md.");
   sub->add_option("--runs", options->runs, "Runs (terrains) per condition (default 3).");
-  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).");
+  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--seed", options->seed,
                   "Base seed of the terrains and walks, and of a collection run here (default 1).");
   sub->add_option("--samples-random", options->samples_random,

@@ -167,7 +167,8 @@ void addGauntletCommand(CLI::App& app) {
   sub->add_flag("--quick", options->quick, "3 walks per family and planner (default: 10).");
   options->walks_option = sub->add_option("--walks", options->walks,
                                           "Walks per family and planner (overrides --quick).");
-  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).");
+  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--seed", options->seed, "Base seed of the scenes and walks (default 1).");
   sub->add_option("--families", options->families,
                   "Comma-separated families (default: all of " + terrainFamilyNames() + ").");

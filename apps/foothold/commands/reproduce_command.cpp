@@ -83,7 +83,8 @@ void addReproduceCommand(CLI::App& app) {
       "collections resume when run again with the same OUT. See docs/experiments.md.");
   sub->add_flag("--quick", options->quick,
                 "Smaller protocols (within 10 minutes on 2 cores; the full run within an hour).");
-  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).");
+  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--seed", options->seed, "Base seed of everything (default 1).");
   sub->add_flag("--no-sensor", options->no_sensor,
                 "Skip the Fig. 7 evaluation on the sensor's map.");

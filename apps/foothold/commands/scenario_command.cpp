@@ -133,7 +133,8 @@ void addScenarioCommand(CLI::App& app) {
   sub->add_option("--path", options->path,
                   "The path (as `walk --path`; default the paper's \"forward 0.5; left 0.06; turn "
                   "45; forward 0.1\").");
-  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).");
+  sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--plots", options->plots, "The figure script (default: scripts/plots).");
   sub->add_option("--out", options->out, "Output directory (created).")->required();
   sub->callback([options] { runScenario(*options); });
