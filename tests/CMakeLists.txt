@@ -20,3 +20,14 @@ foreach(dir ${module_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The layers of docs/architecture.md: no module includes a header of a module
+# above it (and the check itself can fail).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME LayerCheck.NoModuleIncludesAModuleAboveIt
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-layers
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME LayerCheck.ReportsAnUpwardInclude
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-layers --self-test)
+set_tests_properties(LayerCheck.NoModuleIncludesAModuleAboveIt LayerCheck.ReportsAnUpwardInclude
+                     PROPERTIES LABELS layers)
