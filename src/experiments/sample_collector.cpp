@@ -21,24 +21,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-const std::vector<std::string> kRandomColumns{"K1",
-                                              "K2",
-                                              "K3",
-                                              "K4",
-                                              "slip",
-                                              "trial",
-                                              "leg",
-                                              "stance",
-                                              "terrain_seed",
-                                              "run_seed",
-                                              "target_x",
-                                              "target_y",
-                                              "target_z",
-                                              "slip_distance",
-                                              "sliding_distance",
-                                              "intended_motion",
-                                              "fell"};
-
 const std::vector<std::string> kPrimitiveColumns{"K1",
                                                  "K2",
                                                  "K3",
@@ -60,26 +42,17 @@ const std::vector<std::string> kPrimitiveColumns{"K1",
                                                  "run_seed",
                                                  "fell"};
 
-const std::vector<std::string> kFamilyColumns{"K1",
-                                              "K2",
-                                              "K3",
-                                              "K4",
-                                              "slip",
-                                              "trial",
-                                              "leg",
-                                              "stance",
-                                              "family",
-                                              "scene_seed",
-                                              "run_seed",
-                                              "target_x",
-                                              "target_y",
-                                              "target_z",
-                                              "slip_distance",
-                                              "sliding_distance",
-                                              "intended_motion",
-                                              "fell",
-                                              "failure",
-                                              "measured_slip"};
+// The columns of walkStanceRow() (random and families strategies), with the
+// strategy's text fields after the stance index.
+std::vector<std::string> walkStanceColumns(std::initializer_list<std::string> texts) {
+  std::vector<std::string> columns{"K1", "K2", "K3", "K4", "slip", "trial", "leg", "stance"};
+  columns.insert(columns.end(), texts);
+  for (const char* name : {"target_x", "target_y", "target_z", "slip_distance", "sliding_distance",
+                           "intended_motion", "fell"}) {
+    columns.emplace_back(name);
+  }
+  return columns;
+}
 
 // The strategy's columns followed by the terrain descriptors of the cell
 // (features/terrain_descriptors.hpp), in their fixed order.
@@ -170,11 +143,14 @@ SampleCollector::SampleCollector(CollectionProtocol protocol) : protocol_(std::m
   protocol_.validate();
   centres_.fill(Eigen::Vector2d::Constant(kNaN));
   if (protocol_.strategy == CollectionStrategy::kRandom) {
-    columns_ = withDescriptorColumns(kRandomColumns);
+    columns_ = withDescriptorColumns(walkStanceColumns({"terrain_seed", "run_seed"}));
     return;
   }
   if (protocol_.strategy == CollectionStrategy::kFamilies) {
-    columns_ = withDescriptorColumns(kFamilyColumns);
+    std::vector<std::string> columns = walkStanceColumns({"family", "scene_seed", "run_seed"});
+    columns.emplace_back("failure");
+    columns.emplace_back("measured_slip");
+    columns_ = withDescriptorColumns(std::move(columns));
     return;
   }
   columns_ = withDescriptorColumns(kPrimitiveColumns);
