@@ -211,32 +211,36 @@ void setStride(DescriptorWorkspace& ws, std::ptrdiff_t stride) {
 // never needs a bounds check. Vector operations are element-wise IEEE
 // operations, so each cell sees exactly the arithmetic of
 // computeDescriptors, in the same order.
-// The vectors never cross a non-inlined call, so the ABI note GCC gives for
-// 32-byte vectors in the baseline clone does not apply.
+// The vectors must never cross a non-inlined call: a helper compiled for the
+// baseline instruction set passes 32-byte vectors in memory, a clone for
+// AVX2 in registers, and an unoptimised build does not inline by itself. So
+// every helper below is always inlined into its caller's clone, and the ABI
+// note GCC gives for 32-byte vectors in the baseline clone does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
+#define FOOTHOLD_VEC_INLINE [[gnu::always_inline]] inline
 typedef double Vec __attribute__((vector_size(32)));
 typedef long long VecMask __attribute__((vector_size(32)));
 constexpr int kLanes = 4;
 constexpr int kVecs = 4;  // vectors per chunk
 constexpr int kChunk = kLanes * kVecs;
 
-inline Vec load(const double* p) noexcept {
+FOOTHOLD_VEC_INLINE Vec load(const double* p) noexcept {
   Vec v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void store(double* p, Vec v) noexcept {
+FOOTHOLD_VEC_INLINE void store(double* p, Vec v) noexcept {
   std::memcpy(p, &v, sizeof v);
 }
-inline Vec broadcast(double x) noexcept {
+FOOTHOLD_VEC_INLINE Vec broadcast(double x) noexcept {
   return Vec{x, x, x, x};
 }
-inline Vec vabs(Vec v) noexcept {
+FOOTHOLD_VEC_INLINE Vec vabs(Vec v) noexcept {
   const VecMask mask = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL,
                         0x7fffffffffffffffLL};
   return reinterpret_cast<Vec>(reinterpret_cast<VecMask>(v) & mask);
 }
-inline bool allSet(VecMask m) noexcept {
+FOOTHOLD_VEC_INLINE bool allSet(VecMask m) noexcept {
   return m[0] && m[1] && m[2] && m[3];
 }
 
