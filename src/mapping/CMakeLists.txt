@@ -7,5 +7,6 @@ foothold_add_module(mapping
     map_evaluation.cpp
     straight_scan.cpp
     mapping_config.cpp
+    online_terrain_map.cpp
   DEPENDS foothold::grid Eigen3::Eigen
   PRIVATE_DEPENDS yaml-cpp)

@@ -291,6 +291,36 @@ IntegrationStats ElevationMap::integrate(std::span<const Eigen::Vector3d> points
   return stats;
 }
 
+int ElevationMap::integrateContact(const Eigen::Vector3d& contact_point, double footprint_radius) {
+  require(contact_point.allFinite(), "foot contact point must be finite");
+  require(std::isfinite(footprint_radius) && footprint_radius >= 0.0,
+          "foot contact footprint radius must be finite and >= 0");
+  int row = 0;
+  int col = 0;
+  if (!localCell(contact_point.x(), contact_point.y(), row, col)) return 0;
+  Cell& under = cells_[storageIndex(row, col)];
+  under.height = contact_point.z();
+  under.certainty = static_cast<std::uint8_t>(params_.max_certainty);
+  under.inferred = 0;
+  int written = 1;
+  const int reach = static_cast<int>(std::ceil(footprint_radius * inverse_resolution_));
+  const double radius_squared = footprint_radius * footprint_radius;
+  for (int r = std::max(0, row - reach); r <= std::min(rows_ - 1, row + reach); ++r) {
+    for (int c = std::max(0, col - reach); c <= std::min(cols_ - 1, col + reach); ++c) {
+      if (r == row && c == col) continue;
+      const Eigen::Vector2d centre = window_origin_ + params_.resolution * Eigen::Vector2d(c, r);
+      if ((centre - contact_point.head<2>()).squaredNorm() > radius_squared) continue;
+      Cell& cell = cells_[storageIndex(r, c)];
+      if (!std::isnan(cell.height) && cell.inferred == 0) continue;
+      cell.height = contact_point.z();
+      cell.certainty = 0;
+      cell.inferred = 1;
+      ++written;
+    }
+  }
+  return written;
+}
+
 bool ElevationMap::neighbourMedian(int row, int col, int min_count, double& median,
                                    double& spread) const noexcept {
   std::array<double, kMaxNeighbours> heights{};

@@ -6,5 +6,6 @@ foothold_add_test(mapping
     map_evaluation_test.cpp
     mapping_config_test.cpp
     straight_scan_test.cpp
+    online_terrain_map_test.cpp
     scan_command_test.cpp
   DEPENDS foothold::mapping foothold::grid foothold::core)

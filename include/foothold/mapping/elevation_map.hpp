@@ -130,6 +130,17 @@ class ElevationMap {
   IntegrationStats integrate(std::span<const Eigen::Vector3d> points,
                              const Eigen::Vector3d& sensor_origin);
 
+  /// Fuses a foot contact: the robot's foot stands on the ground at
+  /// `contact_point` [m], a height measurement far more precise than a range
+  /// point, and of ground a trunk-mounted sensor seldom sees (under the
+  /// robot). The cell containing the point takes its height at full
+  /// certainty (max_certainty), replacing what the sensor said. The cells
+  /// whose centres lie within `footprint_radius` [m] of it and whose height
+  /// is unknown or inferred take the same height as inferred (certainty 0):
+  /// the foot rested there, but not every point under it touched. Returns
+  /// the cells written (0 when the point is outside the window). Throws
+  /// InputError on a non-finite point or a negative or non-finite radius.
+  int integrateContact(const Eigen::Vector3d& contact_point, double footprint_radius);
   /// State of the cell containing `xy` [m].
   [[nodiscard]] MapCellState at(const Eigen::Vector2d& xy) const noexcept;
 
