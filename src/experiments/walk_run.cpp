@@ -20,12 +20,11 @@
 #include "foothold/control/walking_controller.hpp"
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/experiments/shipped_files.hpp"
 #include "foothold/mapping/heightfield_raycaster.hpp"
+#include "foothold/mapping/online_terrain_map.hpp"
+#include "foothold/mapping/structured_light_sensor.hpp"
 #include "json_fields.hpp"
-
-#ifndef FOOTHOLD_SOURCE_DIR
-#define FOOTHOLD_SOURCE_DIR ""
-#endif
 
 namespace foothold {
 namespace {
@@ -35,9 +34,6 @@ using experiments_detail::numberOrNull;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-// Stances whose intended foot motion is shorter than this (standing, not
-// walking: the start and end postures) get no slip ratio [m].
-constexpr double kMinIntendedMotion = 5e-3;
 // Sampling period of the trunk path whose length is the distance travelled [s].
 constexpr double kDistancePeriod = 0.2;
 
@@ -66,17 +62,17 @@ std::unique_ptr<FootholdPlanner> makePlanner(const PlannerSpec& spec, std::uint6
   throw InputError("planner: unknown kind");
 }
 
-// The structured-light sensor on the trunk feeding the CAS elevation map,
-// and the map as the planner sees it: a world-aligned snapshot on the
-// terrain's geometry, refreshed lazily before the planner reads it.
+// The simulated structured-light sensor on the trunk, feeding the robot's
+// online terrain map at the sensor's frame rate. The map also fuses the foot
+// contacts, as a robot fills the ground under itself that the sensor does
+// not see.
 class SensorMapping {
  public:
   SensorMapping(const WalkSetup& setup, const Eigen::Vector2d& centre, std::uint64_t seed)
       : raycaster_(setup.terrain),
         sensor_(setup.sensor),
-        map_(mapParams(setup), centre, setup.terrain.geometry().origin),
-        snapshot_(setup.terrain.geometry()),
-        certainty_(setup.terrain.geometry(), 0.0),
+        map_(mapParams(setup), setup.terrain.geometry(), centre),
+        foot_radius_(setup.model.leg().foot.radius),
         rng_(seed) {}
 
   /// Takes a frame when one is due (at the sensor's frame rate).
@@ -84,25 +80,17 @@ class SensorMapping {
     if (time + 1e-12 < next_frame_) return;
     next_frame_ = time + sensor_.framePeriod();
     sensor_.scan(raycaster_, trunk_pose, rng_, frame_);
-    map_.moveTo(trunk_pose.translation().head<2>());
-    map_.integrate(frame_.points, frame_.camera_position);
-    dirty_ = true;
+    map_.integrateFrame(frame_.points, frame_.camera_position, trunk_pose.translation().head<2>());
+  }
+  /// A foot stands on the ground at `contact_point` [m].
+  void footContact(const Eigen::Vector3d& contact_point) {
+    map_.integrateFootContact(contact_point, foot_radius_);
   }
 
-  /// Brings the snapshot up to date with the map.
-  void refresh() {
-    if (!dirty_) return;
-    map_.mergeKnownInto(snapshot_);
-    const auto in = snapshot_.certainty.values();
-    const auto out = certainty_.values();
-    for (std::size_t i = 0; i < in.size(); ++i)
-      out[i] = in[i];
-    dirty_ = false;
-  }
-
-  [[nodiscard]] const HeightGrid& height() const noexcept { return snapshot_.height; }
-  [[nodiscard]] const Grid<double>& certainty() const noexcept { return certainty_; }
-  [[nodiscard]] const Grid<std::uint8_t>& inferred() const noexcept { return snapshot_.inferred; }
+  void refresh() { map_.refresh(); }
+  [[nodiscard]] const HeightGrid& height() const noexcept { return map_.height(); }
+  [[nodiscard]] const Grid<double>& certainty() const noexcept { return map_.certainty(); }
+  [[nodiscard]] const Grid<std::uint8_t>& inferred() const noexcept { return map_.inferred(); }
 
  private:
   static ElevationMapParams mapParams(const WalkSetup& setup) {
@@ -114,13 +102,11 @@ class SensorMapping {
 
   HeightfieldRaycaster raycaster_;
   StructuredLightSensor sensor_;
-  ElevationMap map_;
-  MapSnapshot snapshot_;
-  Grid<double> certainty_;
+  OnlineTerrainMap map_;
+  double foot_radius_;
   SensorFrame frame_;
   std::mt19937_64 rng_;
   double next_frame_ = 0.0;
-  bool dirty_ = false;
 };
 
 // Refreshes the sensor map before the planner reads it.
@@ -290,7 +276,7 @@ std::filesystem::path defaultLearnedModelPath() {
   if (const char* env = std::getenv("FOOTHOLD_MODEL"); env != nullptr && *env != '\0') {
     return std::filesystem::path(env);
   }
-  return std::filesystem::path(FOOTHOLD_SOURCE_DIR) / "models" / "learned.json";
+  return shippedFile("models/learned.json");
 }
 
 std::string_view toString(MapSource source) noexcept {
@@ -374,22 +360,26 @@ WalkResult runWalk(const WalkSetup& setup) {
   controller.start(sim.sensors(), standing.trunk_height);
   if (mapping) mapping->update(sim.time(), sim.truth().trunk_pose);
 
-  // Every leg starts in a stance that began without a search.
-  std::array<std::optional<StanceRecord>, kLegCount> open{};
-  auto trackContact = [&sim](StanceRecord& record) {
+  // Every leg starts in a stance on its start foothold, without a search.
+  StanceRecorder stances(standing.footholds);
+  auto footContacts = [&sim]() {
     const SimulationTruth& t = sim.truth();
-    const auto l = static_cast<std::size_t>(record.leg);
-    if (!t.foot_contact[l]) return;
-    record.sliding += t.contact_slip_velocity[l] * sim.params().time_step;
-    if (!record.first_contact.allFinite()) record.first_contact = t.contact_point[l];
-    record.last_contact = t.contact_point[l];
+    FootContacts contacts;
+    contacts.in_contact = t.foot_contact;
+    contacts.point = t.contact_point;
+    contacts.sliding_velocity = t.contact_slip_velocity;
+    return contacts;
   };
-  for (int l = 0; l < kLegCount; ++l) {
-    StanceRecord record;
-    record.leg = l;
-    record.target = standing.footholds[static_cast<std::size_t>(l)];
-    open[static_cast<std::size_t>(l)] = record;
-  }
+  // The robot stands on the ground its feet touch: the map learns it.
+  auto fuseContacts = [&](const FootContacts& contacts, std::uint8_t legs) {
+    if (!mapping) return;
+    for (int l = 0; l < kLegCount; ++l) {
+      const auto ls = static_cast<std::size_t>(l);
+      if (((legs >> l) & 1U) != 0 && contacts.in_contact[ls])
+        mapping->footContact(contacts.point[ls]);
+    }
+  };
+  fuseContacts(footContacts(), 0x3f);
 
   const double dt = setup.sim.time_step;
   const auto sample_every = std::max<std::uint64_t>(
@@ -454,49 +444,31 @@ WalkResult runWalk(const WalkSetup& setup) {
       break;
     }
     const RobotCommand& command = controller.update(sim.sensors());
-    for (const GaitEvent& event : controller.events()) {
-      const auto l = static_cast<std::size_t>(event.leg);
-      if (event.kind == GaitEvent::Kind::kLiftOff && open[l]) {
-        StanceRecord record = *open[l];
-        open[l].reset();
-        record.end_time = event.time;
-        record.intended_motion = event.intended_motion;
-        record.sliding_distance = record.sliding.norm();
-        if (record.first_contact.allFinite() && record.last_contact.allFinite()) {
-          record.slip_distance = (record.last_contact - record.first_contact).norm();
-          if (record.intended_motion >= kMinIntendedMotion) {
-            record.slip = record.slip_distance / record.intended_motion;
-          }
-        }
-        result.stances.push_back(record);
-        if (result.recording) {
-          result.recording->stances.push_back(RecordedStance{record.leg, record.start_time,
-                                                             record.end_time, record.first_contact,
-                                                             record.last_contact, record.slip});
-        }
-      } else if (event.kind == GaitEvent::Kind::kTouchDown) {
-        StanceRecord record;
-        record.leg = event.leg;
-        record.start_time = event.time;
-        record.coefficients = event.foothold.coefficients;
-        record.q = event.foothold.q;
-        record.searched = true;
-        record.achievable = event.achievable;
-        record.ground_contact = event.ground_contact;
-        record.target = event.target;
-        trackContact(record);
-        open[l] = record;
+    const FootContacts contacts = footContacts();
+    const std::size_t closed_before = stances.stances().size();
+    stances.handleEvents(controller.events(), contacts, dt);
+    if (result.recording) {
+      for (std::size_t k = closed_before; k < stances.stances().size(); ++k) {
+        const StanceRecord& record = stances.stances()[k];
+        result.recording->stances.push_back(RecordedStance{record.leg, record.start_time,
+                                                           record.end_time, record.first_contact,
+                                                           record.last_contact, record.slip});
       }
     }
+    std::uint8_t touched_down = 0;
+    for (const GaitEvent& event : controller.events()) {
+      if (event.kind == GaitEvent::Kind::kTouchDown && event.ground_contact) {
+        touched_down |= static_cast<std::uint8_t>(1U << event.leg);
+      }
+    }
+    fuseContacts(contacts, touched_down);
     if (const std::uint8_t clamped = controller.clampedStanceLegs(); clamped != 0) {
       for (int l = 0; l < kLegCount; ++l) {
         if ((clamped >> l) & 1U) last_out_of_reach[static_cast<std::size_t>(l)] = sim.time();
       }
     }
     sim.step(command);
-    for (auto& record : open) {
-      if (record) trackContact(*record);
-    }
+    stances.observe(footContacts(), dt);
     const SimulationTruth& t = sim.truth();
     result.max_orientation_error =
         std::max(result.max_orientation_error, std::hypot(t.roll, t.pitch));
@@ -532,6 +504,7 @@ WalkResult runWalk(const WalkSetup& setup) {
   result.steps_not_achievable = controller.stepsNotAchievable();
   result.unreachable_targets = controller.unreachableTargets();
   result.clamped_swing_targets = controller.clampedSwingTargets();
+  result.stances = stances.takeStances();
   for (const StanceRecord& r : result.stances) {
     if (std::isfinite(r.slip)) {
       result.total_slip += r.slip;

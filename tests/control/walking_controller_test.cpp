@@ -15,8 +15,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "control/kinematic_robot.hpp"
 #include "foothold/control/foothold_provider.hpp"
+#include "foothold/control/kinematic_robot.hpp"
 #include "foothold/control/standing_pose.hpp"
 #include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
@@ -24,8 +24,7 @@
 namespace foothold {
 namespace {
 
-using test::Ground;
-using test::KinematicRobot;
+using Ground = GroundHeight;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "foothold/control/gait_params.hpp"
+#include "foothold/control/stance_recorder.hpp"
 #include "foothold/control/standing_pose.hpp"
 #include "foothold/control/walk_path.hpp"
 #include "foothold/experiments/fall_cause.hpp"
@@ -125,37 +126,6 @@ struct WalkSetup {
 /// robot's footprint and the simulator's edge margin need it.
 [[nodiscard]] Eigen::Vector3d defaultStart(const HeightGrid& terrain, const HexapodModel& model,
                                            const SimulationParams& sim);
-
-/// One stance phase of one foot.
-struct StanceRecord {
-  int leg = 0;
-  double start_time = 0.0;  ///< touch-down [s]
-  double end_time = 0.0;    ///< lift-off [s]
-  /// The planner's answer for the cell it landed on (K1..K4, Q; NaN when the
-  /// stance began without a search, e.g. the start posture).
-  TerrainCoefficients coefficients{
-      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
-      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-  double q = std::numeric_limits<double>::quiet_NaN();
-  bool searched = false;       ///< the stance began with a foothold search
-  bool achievable = true;      ///< the search found an acceptable foothold
-  bool ground_contact = true;  ///< the swing found the ground (not max reach depth)
-  /// Planned foothold (terrain point) [m].
-  Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  /// First and last contact point of the foot in this stance [m] (NaN: never in contact).
-  Eigen::Vector3d first_contact =
-      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  Eigen::Vector3d last_contact =
-      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  double slip_distance = std::numeric_limits<double>::quiet_NaN();  ///< d [m]
-  /// |∫ v dt| of the foot's material point at the contact over the stance:
-  /// the part of d that is sliding, not rolling of the sphere [m].
-  double sliding_distance = 0.0;
-  Eigen::Vector3d sliding = Eigen::Vector3d::Zero();                  ///< ∫ v dt [m]
-  double intended_motion = std::numeric_limits<double>::quiet_NaN();  ///< |f| [m]
-  /// r = d / |f|; NaN when the foot never touched or |f| < 5 mm (a standing stance).
-  double slip = std::numeric_limits<double>::quiet_NaN();
-};
 
 /// One trajectory sample (true state).
 struct TrajectorySample {
