@@ -8,12 +8,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "foothold/experiments/shipped_files.hpp"
+
 namespace foothold {
 namespace {
-
-#ifndef FOOTHOLD_SOURCE_DIR
-#define FOOTHOLD_SOURCE_DIR ""
-#endif
 
 // Single-quoted for /bin/sh.
 std::string quote(const std::string& text) {
@@ -80,7 +78,7 @@ PlotToolStatus findPlotTool(const std::optional<std::filesystem::path>& script) 
   } else if (const char* env = std::getenv("FOOTHOLD_PLOTS"); env != nullptr && *env != '\0') {
     tool.script = env;
   } else {
-    tool.script = std::filesystem::path(FOOTHOLD_SOURCE_DIR) / "scripts" / "plots";
+    tool.script = shippedFile("scripts/plots");
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(tool.script, ec)) {

@@ -1,0 +1,10 @@
+# A user's project that finds an installed foothold with find_package.
+cmake_minimum_required(VERSION 3.25)
+project(foothold_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(foothold 0.2 REQUIRED)
+add_executable(consumer consumer.cpp)
+target_link_libraries(consumer PRIVATE foothold::foothold)
+if(TARGET foothold::sim)
+  target_compile_definitions(consumer PRIVATE CONSUMER_WITH_SIMULATOR)
+endif()
