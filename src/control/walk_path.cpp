@@ -4,7 +4,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <iomanip>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include "foothold/core/error.hpp"
@@ -65,6 +67,25 @@ PathSegment parseSegment(std::string_view segment) {
   return s;
 }
 
+std::string describe(const PathSegment& segment) {
+  const char* verb = segment.kind == PathSegment::Kind::kForward   ? "forward"
+                     : segment.kind == PathSegment::Kind::kLateral ? "lateral"
+                                                                   : "turn";
+  std::ostringstream out;
+  if (segment.kind == PathSegment::Kind::kTurn) {
+    out << "the turn of " << segment.amount * 180.0 / std::numbers::pi << " deg";
+  } else {
+    out << "the " << verb << " segment of " << segment.amount << " m";
+  }
+  return out.str();
+}
+
+std::string formatCount(double count) {
+  std::ostringstream out;
+  out << std::setprecision(3) << count;
+  return out.str();
+}
+
 }  // namespace
 
 std::vector<PathSegment> parseWalkPath(std::string_view text) {
@@ -92,7 +113,13 @@ std::vector<BodyStep> planBodySteps(const std::vector<PathSegment>& path, const 
     if (magnitude == 0.0) continue;
     // The 1e-9 keeps a segment that is an exact multiple of the limit from
     // getting one extra step through rounding.
-    const int count = std::max(1, static_cast<int>(std::ceil(magnitude / limit - 1e-9)));
+    const double needed = std::max(1.0, std::ceil(magnitude / limit - 1e-9));
+    if (!(needed <= static_cast<double>(kMaxBodySteps - steps.size()))) {
+      throw InputError("path: " + describe(segment) + " needs " + formatCount(needed) +
+                       " body steps; a path may have at most " + std::to_string(kMaxBodySteps) +
+                       " in all");
+    }
+    const int count = static_cast<int>(needed);
     BodyStep step;
     const double each = segment.amount / count;
     if (segment.kind == PathSegment::Kind::kForward) step.dx = each;

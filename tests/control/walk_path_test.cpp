@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 #include <string>
 
@@ -78,6 +79,30 @@ TEST(WalkPathTest, PlanCutsSegmentsIntoEqualStepsWithinTheLimits) {
   EXPECT_NEAR(yaw, 45.0 * kDeg, 1e-12);
   EXPECT_NEAR(steps[0].dx, 0.5 / 13, 1e-15);
   EXPECT_TRUE(planBodySteps(parseWalkPath("forward 0"), gait).empty());
+}
+
+
+// Found by fuzzing (tests/fuzz/corpus/fuzz_walk_path/turn_1e20): the step
+// count of a huge segment overflowed an int and the walk turned by 1e20° in
+// one step.
+TEST(WalkPathTest, APathOfMoreThanTheMostBodyStepsIsRefusedNotWrapped) {
+  const GaitParams gait;
+  try {
+    (void)planBodySteps(parseWalkPath("forward 0.3; turn 99999999999999999930; left 0.1"), gait);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the turn of 1e+20 deg"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at most 100000"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)planBodySteps(parseWalkPath("forward 1e300"), gait), InputError);
+  // Segments that fit alone but not together.
+  const double half = 0.6 * static_cast<double>(kMaxBodySteps) * gait.step_length;
+  EXPECT_THROW((void)planBodySteps(parseWalkPath("forward " + std::to_string(half) + "; back " +
+                                                 std::to_string(half)),
+                                   gait),
+               InputError);
+  EXPECT_EQ(planBodySteps(parseWalkPath("forward " + std::to_string(half)), gait).size(),
+            static_cast<std::size_t>(std::ceil(half / gait.step_length - 1e-9)));
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 // trunk's frame at the start of that half-cycle.
 #pragma once
 
+#include <cstddef>
 #include <string_view>
 #include <vector>
 
@@ -42,8 +43,13 @@ struct BodyStep {
   double dyaw = 0.0;  ///< turn, positive = left [rad]
 };
 
+/// Most body steps a path may plan: 10⁵ half-cycles, about a day of walking.
+/// More is a typing error (e.g. "turn 1e20"), refused rather than planned.
+inline constexpr std::size_t kMaxBodySteps = 100000;
+
 /// Splits the path into equal body steps per segment, each within the
-/// gait's step limits; a zero-length segment gives no step.
+/// gait's step limits; a zero-length segment gives no step. InputError
+/// naming the segment when the path would need more than kMaxBodySteps.
 [[nodiscard]] std::vector<BodyStep> planBodySteps(const std::vector<PathSegment>& path,
                                                   const GaitParams& gait);
 
