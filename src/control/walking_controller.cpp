@@ -13,7 +13,6 @@
 namespace foothold {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Swing shape, as fractions of the move: the foot rises during the first
 // kRise, travels horizontally between kTravelStart and kTravelEnd, and comes
 // down during the last kRise.

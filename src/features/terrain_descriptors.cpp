@@ -19,7 +19,10 @@ constexpr std::size_t kCount = kDescriptorCount;
 // clone performs the same IEEE operations per cell in the same order (the
 // module is built with -ffp-contract=off), so the block and per-cell paths
 // agree bit for bit on every machine.
-#if defined(__x86_64__) && defined(__ELF__) && (defined(__GNUC__) || defined(__clang__))
+// Clang 14 refuses 32-byte vector arguments in the baseline clone even where
+// the helpers are always inlined, so a clang build (the fuzzing build) runs
+// the baseline code only: the same operations, slower.
+#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(__clang__)
 #define FOOTHOLD_DESCRIPTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define FOOTHOLD_DESCRIPTOR_CLONES

@@ -295,7 +295,9 @@ void PolynomialBasis::combineColumns(std::span<const double> coefficients, const
       const auto s = static_cast<std::size_t>(v);
       const double x = args.columns[s][p];
       u[s] = (x - args.offset[s]) * args.scale[s];
-      ok = ok & (x >= args.lower[s]) & (x <= args.upper[s]);
+      // Branch-free on purpose (the loop vectorises): & of bools, not &&.
+      ok = static_cast<bool>(static_cast<int>(ok) & static_cast<int>(x >= args.lower[s]) &
+                             static_cast<int>(x <= args.upper[s]));
     }
     out[p] = combineGeneric(
         coefficients, std::span<const double>(u.data(), static_cast<std::size_t>(variables_)));
