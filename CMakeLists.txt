@@ -23,6 +23,8 @@ option(FOOTHOLD_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 # walking controller, with Eigen, yaml-cpp, nlohmann-json and libpng only.
 # No simulator, viewer, command-line tool, tests or benchmarks.
 option(FOOTHOLD_CORE_ONLY "Build only the core libraries and the examples" OFF)
+# libFuzzer harnesses of the readers (clang only; scripts/fuzz configures them).
+option(FOOTHOLD_BUILD_FUZZERS "Build the libFuzzer harnesses in tests/fuzz (clang)" OFF)
 if(FOOTHOLD_CORE_ONLY)
   set(FOOTHOLD_BUILD_TESTS OFF)
   set(FOOTHOLD_BUILD_BENCHMARKS OFF)
@@ -95,6 +97,9 @@ if(FOOTHOLD_BUILD_TESTS)
 endif()
 if(FOOTHOLD_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(FOOTHOLD_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(FOOTHOLD_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
   add_subdirectory(python)

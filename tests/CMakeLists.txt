@@ -15,6 +15,8 @@ function(foothold_add_test module)
 endfunction()
 
 file(GLOB module_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+# tests/fuzz is its own clang build (FOOTHOLD_BUILD_FUZZERS, scripts/fuzz).
+list(FILTER module_dirs EXCLUDE REGEX "/fuzz$")
 foreach(dir ${module_dirs})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
