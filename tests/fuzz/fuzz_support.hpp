@@ -36,8 +36,8 @@ void expectReturnOrInputError(Read&& read) {
 /// sidecar beside it).
 inline std::filesystem::path scratchFile(const std::string& name) {
   static const std::filesystem::path dir = [] {
-    std::filesystem::path d = std::filesystem::temp_directory_path() /
-                              ("foothold-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::path d =
+        std::filesystem::temp_directory_path() / ("foothold-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
   }();
