@@ -75,7 +75,10 @@ std::optional<Sidecar> readSidecar(const std::filesystem::path& map_path) {
   if (!root.IsMap()) throw InputError("sidecar '" + path.string() + "': expected a mapping");
   Sidecar sidecar;
   for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) {
+      throw InputError("sidecar '" + path.string() + "': every key must be a plain name");
+    }
+    const std::string key = entry.first.Scalar();
     if (key == "resolution") {
       sidecar.resolution = finiteScalar(entry.second, key, path);
       if (*sidecar.resolution <= 0.0) {

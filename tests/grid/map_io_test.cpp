@@ -148,6 +148,12 @@ TEST_F(MapIoTest, BadSidecarsAreRejected) {
   expectLoadError(write("typo.csv", "1\n"), "unknown key 'origon'");
   write("origin.yaml", "resolution: 0.01\norigin: [0]\n");
   expectLoadError(write("origin.csv", "1\n"), "origin must be [x, y]");
+  // Found by fuzzing (tests/fuzz/corpus/fuzz_map_csv/complex_key): a key
+  // that is itself a mapping escaped as a YAML conversion error (exit 1).
+  write("complex.yaml", "? esolutiin: 0.01\norigin: [ , 0]\n");
+  expectLoadError(write("complex.csv", "0.97947\n"), "every key must be a plain name");
+  write("listkey.yaml", "[1, 2]: 0.01\n");
+  expectLoadError(write("listkey.csv", "1\n"), "every key must be a plain name");
 }
 
 TEST_F(MapIoTest, BrokenPngsAreRejected) {
