@@ -20,8 +20,8 @@ constexpr std::size_t kCount = kDescriptorCount;
 // module is built with -ffp-contract=off), so the block and per-cell paths
 // agree bit for bit on every machine.
 // Clang 14 refuses 32-byte vector arguments in the baseline clone even where
-// the helpers are always inlined, so a clang build (the fuzzing build) runs
-// the baseline code only: the same operations, slower.
+// the vector functions are always inlined, so a clang build (scripts/fuzz)
+// runs the baseline code only: the same operations, slower.
 #if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(__clang__)
 #define FOOTHOLD_DESCRIPTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
@@ -214,10 +214,10 @@ void setStride(DescriptorWorkspace& ws, std::ptrdiff_t stride) {
 // never needs a bounds check. Vector operations are element-wise IEEE
 // operations, so each cell sees exactly the arithmetic of
 // computeDescriptors, in the same order.
-// The vectors must never cross a non-inlined call: a helper compiled for the
-// baseline instruction set passes 32-byte vectors in memory, a clone for
+// The vectors must never cross a non-inlined call: a function compiled for
+// the baseline instruction set passes 32-byte vectors in memory, a clone for
 // AVX2 in registers, and an unoptimised build does not inline by itself. So
-// every helper below is always inlined into its caller's clone, and the ABI
+// every vector function below is always inlined into its caller's clone, and the ABI
 // note GCC gives for 32-byte vectors in the baseline clone does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 #define FOOTHOLD_VEC_INLINE [[gnu::always_inline]] inline

@@ -81,7 +81,6 @@ TEST(WalkPathTest, PlanCutsSegmentsIntoEqualStepsWithinTheLimits) {
   EXPECT_TRUE(planBodySteps(parseWalkPath("forward 0"), gait).empty());
 }
 
-
 // Found by fuzzing (tests/fuzz/corpus/fuzz_walk_path/turn_1e20): the step
 // count of a huge segment overflowed an int and the walk turned by 1e20° in
 // one step.
