@@ -99,9 +99,9 @@ std::unique_ptr<Walk> walk(const py::object& terrain, const std::optional<std::s
                            const std::optional<std::string>& family, std::uint64_t terrain_seed,
                            const py::object& planner, const std::optional<std::string>& path,
                            std::optional<std::uint64_t> seed, const std::string& map_source,
-                           const std::optional<std::string>& select_at, const py::object& robot,
-                           const py::object& gait, const py::object& sim, const py::object& start,
-                           bool record_trajectory) {
+                           double approach_scan, const std::optional<std::string>& select_at,
+                           const py::object& robot, const py::object& gait, const py::object& sim,
+                           const py::object& start, bool record_trajectory) {
   const int sources = (terrain.is_none() ? 0 : 1) + (kind ? 1 : 0) + (family ? 1 : 0);
   if (sources == 0) throw InputError("walk: give terrain (a Map or a file), kind or family");
   if (sources > 1) throw InputError("walk: terrain, kind and family exclude each other");
@@ -114,6 +114,7 @@ std::unique_ptr<Walk> walk(const py::object& terrain, const std::optional<std::s
   setup.path = parseWalkPath(path.value_or("forward 0.5"));
   setup.planner = plannerSpec(planner);
   setup.map_source = parseMapSource(map_source);
+  setup.approach_scan = approach_scan;
   setup.seed = seed;
   setup.record_trajectory = record_trajectory;
   if (!start.is_none()) {
@@ -242,8 +243,8 @@ void bindWalk(py::module_& m) {
   m.attr("LEG_NAMES") = legNames();
   m.def("_walk", &walk, py::arg("terrain"), py::arg("kind"), py::arg("family"),
         py::arg("terrain_seed"), py::arg("planner"), py::arg("path"), py::arg("seed"),
-        py::arg("map_source"), py::arg("select_at"), py::arg("robot"), py::arg("gait"),
-        py::arg("sim"), py::arg("start"), py::arg("record_trajectory"));
+        py::arg("map_source"), py::arg("approach_scan"), py::arg("select_at"), py::arg("robot"),
+        py::arg("gait"), py::arg("sim"), py::arg("start"), py::arg("record_trajectory"));
 }
 
 }  // namespace foothold::python

@@ -157,6 +157,7 @@ def walk(
     path=None,
     seed=None,
     map_source="truth",
+    approach_scan=0.5,
     select_at=None,
     robot=None,
     gait=None,
@@ -176,7 +177,9 @@ def walk(
     path: segments separated by ';': forward|back|left|right D [m],
     turn A [deg] (default "forward 0.5"). seed: of the run (None: drawn, and
     reported in the summary). map_source: 'truth' or 'sensor' (the CAS map
-    the trunk's sensor builds). select_at: 'end-of-swing' or 'before-swing'.
+    the trunk's sensor builds). approach_scan: with the sensor map, the
+    metres of a straight approach to the start whose frames the map starts
+    with (0: nothing mapped at the start). select_at: 'end-of-swing' or 'before-swing'.
     robot, gait, sim: YAML files (default: the built-in Ragno, configs/gait.yaml,
     configs/simulation.yaml). start: (x [m], y [m], yaw [deg]).
     A fall is a result; bad input raises InputError, a diverging simulation
@@ -192,6 +195,7 @@ def walk(
             path,
             seed,
             map_source,
+            approach_scan,
             select_at,
             robot,
             gait,

@@ -799,8 +799,12 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
      << fig7Table(fig7_result) << "\n"
      << image(out, "fig7.png", "Fig. 7") << "\n";
   if (sensor) {
-    md << "### On the sensor's map\n\nThe same runs with every planner reading the CAS elevation "
-          "map the simulated structured-light sensor builds during the walk.\n\n"
+    md << fmt::format(
+              "### On the sensor's map\n\nThe same runs with every planner reading the CAS "
+              "elevation map the simulated structured-light sensor builds during the walk, "
+              "started with the frames of a {:.2f} m approach to the start pose "
+              "(docs/mapping.md, \"Starting on the sensor map\").\n\n",
+              kDefaultApproachScan)
        << fig7Table(sensor->evaluation) << "\n"
        << image(out, "fig7-sensor.png", "Fig. 7 on the sensor map") << "\n";
   }

@@ -21,6 +21,7 @@
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/shipped_files.hpp"
+#include "foothold/learning/csv_table.hpp"
 #include "foothold/mapping/heightfield_raycaster.hpp"
 #include "foothold/mapping/online_terrain_map.hpp"
 #include "foothold/mapping/structured_light_sensor.hpp"
@@ -81,6 +82,26 @@ class SensorMapping {
     next_frame_ = time + sensor_.framePeriod();
     sensor_.scan(raycaster_, trunk_pose, rng_, frame_);
     map_.integrateFrame(frame_.points, frame_.camera_position, trunk_pose.translation().head<2>());
+  }
+  /// The frames of a straight approach to `start_pose` over its last
+  /// `distance` metres: the trunk level at the start pose's height and
+  /// heading, one frame every `frame_spacing` metres, ending short of the
+  /// start pose (whose own frame the walk takes). A robot keeps the map of
+  /// the walk that brought it; the sensor cannot see under the trunk.
+  void approach(const Eigen::Isometry3d& start_pose, double distance, double frame_spacing) {
+    if (distance <= 0.0) return;
+    const Eigen::Vector3d forward = start_pose.linear().col(0);
+    const Eigen::Vector3d heading = Eigen::Vector3d(forward.x(), forward.y(), 0.0).normalized();
+    const double yaw = std::atan2(heading.y(), heading.x());
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const auto frames = static_cast<long>(std::ceil(distance / frame_spacing - 1e-9));
+    for (long k = frames; k >= 1; --k) {
+      pose.translation() =
+          start_pose.translation() - heading * (static_cast<double>(k) * frame_spacing);
+      sensor_.scan(raycaster_, pose, rng_, frame_);
+      map_.integrateFrame(frame_.points, frame_.camera_position, pose.translation().head<2>());
+    }
   }
   /// A foot stands on the ground at `contact_point` [m].
   void footContact(const Eigen::Vector3d& contact_point) {
@@ -223,6 +244,11 @@ void validateSetup(const WalkSetup& setup) {
   setup.gait.validate();
   setup.sim.validate();
   if (setup.start && !setup.start->allFinite()) throw InputError("walk: start must be finite");
+  if (!(std::isfinite(setup.approach_scan) && setup.approach_scan >= 0.0 &&
+        setup.approach_scan <= kMaxApproachScan)) {
+    throw InputError("walk: approach_scan must be in [0, " + formatNumber(kMaxApproachScan) +
+                     "] m, got " + formatNumber(setup.approach_scan));
+  }
 }
 
 }  // namespace
@@ -358,7 +384,12 @@ WalkResult runWalk(const WalkSetup& setup) {
 
   WalkingController controller(model, setup.gait, planBodySteps(setup.path, setup.gait), *provider);
   controller.start(sim.sensors(), standing.trunk_height);
-  if (mapping) mapping->update(sim.time(), sim.truth().trunk_pose);
+  if (mapping) {
+    // The approach at the gait's swing speed: a frame every few millimetres.
+    const double speed = 2.0 * setup.gait.step_length / setup.gait.cycle_time;
+    mapping->approach(sim.truth().trunk_pose, setup.approach_scan, speed / setup.sensor.frame_rate);
+    mapping->update(sim.time(), sim.truth().trunk_pose);
+  }
 
   // Every leg starts in a stance on its start foothold, without a search.
   StanceRecorder stances(standing.footholds);
@@ -615,6 +646,7 @@ void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
   j["seeded"] = r.seeded;
   j["planner"] = r.planner;
   j["map_source"] = std::string(toString(setup.map_source));
+  if (setup.map_source == MapSource::kSensor) j["approach_scan"] = setup.approach_scan;
   j["select_at"] = std::string(toString(setup.gait.select_at));
   j["robot"] = setup.model.name();
   j["start"] = {{"x", r.start.x()}, {"y", r.start.y()}, {"yaw_deg", r.start.z() * kRadToDeg}};

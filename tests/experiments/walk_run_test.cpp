@@ -17,6 +17,7 @@
 #include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/sim/simulation_yaml.hpp"
+#include "foothold/terrain/rough_terrain.hpp"
 #include "foothold/terrain/terrain_family.hpp"
 
 namespace foothold {
@@ -310,6 +311,32 @@ TEST(WalkRunTest, WalksWithTheSensorMapAndWithBeforeSwingSelection) {
   EXPECT_EQ(b.steps_not_achievable, 0);
 }
 
+// The stripe falls 0.3 m ahead of the trunk: put down by hand, the robot
+// has not seen the ground of its first strides, and the planner, which
+// refuses unknown cells, finds no foothold there. The approach scan maps it.
+TEST(WalkRunTest, TheApproachScanMapsTheGroundOfTheFirstStridesOnTheSensorMap) {
+  GridGeometry g;
+  g.resolution = 0.01;
+  g.rows = 81;
+  g.cols = 101;
+  WalkSetup setup = setupFor(generateRoughTerrain(g, RoughTerrainParams{}, 4), "forward 0.3");
+  setup.map_source = MapSource::kSensor;
+  setup.planner = parsePlannerSpec("heuristic");
+  setup.start = Eigen::Vector3d(0.4, 0.4, 0.0);
+  setup.approach_scan = 0.0;
+  const WalkResult by_hand = runWalk(setup);
+  setup.approach_scan = kDefaultApproachScan;
+  const WalkResult approached = runWalk(setup);
+  ASSERT_TRUE(by_hand.completed);
+  ASSERT_TRUE(approached.completed);
+  int searched = 0;
+  for (const StanceRecord& s : approached.stances)
+    searched += s.searched ? 1 : 0;
+  ASSERT_GT(searched, 12);
+  EXPECT_GE(by_hand.steps_not_achievable, 6);  // at least the first stride of each tripod
+  EXPECT_LE(20 * approached.steps_not_achievable, searched);  // at most 5 %
+}
+
 TEST(WalkRunTest, RejectsBadSetups) {
   WalkSetup s = setupFor(plane(0.6), "forward 0.1");
   s.path.clear();
@@ -320,6 +347,11 @@ TEST(WalkRunTest, RejectsBadSetups) {
   s = setupFor(plane(0.6), "forward 0.1");
   s.start = Eigen::Vector3d(0.01, 0.3, 0.0);  // feet off the terrain
   EXPECT_THROW((void)runWalk(s), InputError);
+  for (double approach : {-0.1, std::nan(""), kMaxApproachScan * 2}) {
+    s = setupFor(plane(0.6), "forward 0.1");
+    s.approach_scan = approach;
+    EXPECT_THROW((void)runWalk(s), InputError) << approach;
+  }
   EXPECT_THROW((void)parsePlannerSpec("clever"), InputError);
   EXPECT_THROW((void)parsePlannerSpec("/nonexistent/surface.json"), InputError);
   EXPECT_THROW((void)parseMapSource("lidar"), InputError);

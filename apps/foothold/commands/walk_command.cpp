@@ -40,6 +40,7 @@ struct WalkOptions {
   std::string planner = "nominal";
   std::string path = "forward 0.5";
   std::string map_source = "truth";
+  double approach_scan = kDefaultApproachScan;
   std::string select_at;
   std::string robot;
   std::string gait;
@@ -97,6 +98,7 @@ void runWalkCommand(const WalkOptions& o) {
   setup.path = parseWalkPath(o.path);
   setup.planner = parsePlannerSpec(o.planner);
   setup.map_source = parseMapSource(o.map_source);
+  setup.approach_scan = o.approach_scan;
   if (o.seed_option->count() > 0) setup.seed = o.seed;
   if (!o.start.empty()) {
     const Eigen::Vector3d s = parseVector3(o.start, "--start");
@@ -189,6 +191,10 @@ void addWalkCommand(CLI::App& app) {
   sub->add_option("--map-source", options->map_source,
                   "truth (the terrain itself) or sensor (the structured-light sensor's CAS "
                   "elevation map) (default truth).");
+  sub->add_option("--approach-scan", options->approach_scan,
+                  "With --map-source sensor: the map starts with what the sensor saw on the last "
+                  "D metres of a straight approach to the start (default 0.5; 0 = put down by "
+                  "hand, with nothing mapped).");
   sub->add_option("--select-at", options->select_at,
                   "end-of-swing (the paper's timing, default) or before-swing.");
   sub->add_option("--robot", options->robot,

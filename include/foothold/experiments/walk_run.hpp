@@ -88,6 +88,10 @@ enum class MapSource {
 [[nodiscard]] MapSource parseMapSource(std::string_view text);
 
 /// Everything a walk needs. Read-only during runWalk.
+/// Default and largest WalkSetup::approach_scan [m].
+inline constexpr double kDefaultApproachScan = 0.5;
+inline constexpr double kMaxApproachScan = 10.0;
+
 struct WalkSetup {
   HexapodModel model;
   HeightGrid terrain;  ///< complete (no NaN), metres
@@ -104,6 +108,13 @@ struct WalkSetup {
   /// chooses its footholds with the run's planner over the true terrain (the
   /// robot is put down by hand: its sensor has not yet seen under it).
   StartAreaParams start_area;
+  /// kSensor: the map starts with the sensor frames of a straight approach
+  /// over this many metres to the start pose, trunk level at the start
+  /// height, as if the robot had walked there (a robot keeps the map of the
+  /// walk that brought it). Without it the ground under the robot and the
+  /// first stride ahead are unseen: the stripe falls 0.3 m ahead of the
+  /// trunk. [0, kMaxApproachScan] m; 0 = put down by hand.
+  double approach_scan = kDefaultApproachScan;
   /// Seed of the run; unset = drawn from std::random_device and the clock
   /// (non-deterministic, as in the paper) and reported in the result.
   std::optional<std::uint64_t> seed;
