@@ -1,5 +1,6 @@
 #include "foothold/experiments/sample_collection.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <mutex>
@@ -39,8 +40,16 @@ CollectionSummary collectSamples(const CollectionProtocol& protocol,
                        "it to start afresh");
     }
     done = readSampleJournal(journal_path, identity);
-    // Trials of the journal outside this shard cannot occur: the shard is
-    // part of the journal's identity.
+    // The shard is part of the journal's identity, so a trial outside it is
+    // an edited or corrupt journal: its rows would enter the result.
+    for (const auto& [t, samples] : done) {
+      if (!std::binary_search(shard_trials.begin(), shard_trials.end(), t)) {
+        throw InputError(journal_path.string() + ": the journal holds trial " + std::to_string(t) +
+                         ", which is not one of this shard's " +
+                         std::to_string(shard_trials.size()) +
+                         " trials; the journal is corrupt: delete it to start afresh");
+      }
+    }
   }
 
   CollectionSummary summary;

@@ -169,5 +169,22 @@ TEST_F(SampleCollection, RefusesAResumeOfAnotherProtocol) {
   EXPECT_THROW((void)collect(protocol, out, 1, "1/2", true), InputError);
 }
 
+// A complete block of a trial the protocol does not have (an edited or
+// corrupt journal) would put its rows into the result: refused.
+TEST_F(SampleCollection, RefusesAResumedJournalHoldingATrialOutsideTheShard) {
+  const fs::path out = dir_ / "a.csv";
+  CollectionProtocol protocol = smallRandomProtocol(2);
+  protocol.random.distance = 0.08;
+  ASSERT_FALSE(collect(protocol, out, 1, "1/1", false, 1).complete);
+  std::ofstream(sampleJournalPath(out), std::ios::app) << "#trial 7 0 0 ok\n";
+  try {
+    (void)collect(protocol, out, 1, "1/1", true);
+    ADD_FAILURE() << "a journal with trial 7 of 2 was resumed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("trial 7"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace foothold

@@ -2,10 +2,21 @@
 # with clang and -DFOOTHOLD_BUILD_FUZZERS=ON, which scripts/fuzz sets up: the
 # libraries are compiled with -fsanitize=fuzzer-no-link and the sanitizers,
 # each harness links libFuzzer's driver. Seed inputs are in corpus/<harness>/.
+#
+# The fuzz build is core-only, so the readers of the simulation's engine
+# file and of a collection's journal and sidecar, which belong to the `sim`
+# and `experiments` modules, are compiled into their harness from their own
+# source files: none of them touches ODE or runs a walk.
 set(fuzz_targets fuzz_map_csv fuzz_map_png fuzz_config_yaml fuzz_samples_csv fuzz_model_json
-    fuzz_walk_path)
+    fuzz_walk_path fuzz_collection_files)
+set(fuzz_extra_sources_fuzz_config_yaml
+    ${PROJECT_SOURCE_DIR}/src/sim/simulation_yaml.cpp
+    ${PROJECT_SOURCE_DIR}/src/sim/simulation_params.cpp)
+set(fuzz_extra_sources_fuzz_collection_files
+    ${PROJECT_SOURCE_DIR}/src/experiments/sample_journal.cpp
+    ${PROJECT_SOURCE_DIR}/src/experiments/sample_files.cpp)
 foreach(target ${fuzz_targets})
-  add_executable(${target} ${target}.cpp)
+  add_executable(${target} ${target}.cpp ${fuzz_extra_sources_${target}})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE foothold::grid foothold::robot foothold::mapping
     foothold::learning foothold::control foothold_compile_options)
