@@ -71,4 +71,6 @@ install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/foothold/configs
 if(TARGET foothold)
   install(TARGETS foothold RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(PROGRAMS scripts/plots DESTINATION ${CMAKE_INSTALL_DATADIR}/foothold/scripts)
+  install(PROGRAMS scripts/slurm/collect.sbatch scripts/slurm/local-cluster
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/foothold/scripts/slurm)
 endif()
