@@ -1,6 +1,9 @@
 #include "cli_support.hpp"
 
+#include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <vector>
 
@@ -52,6 +55,40 @@ Eigen::Vector2d parseVector2(const std::string& text, const std::string& option)
 Eigen::Vector3d parseVector3(const std::string& text, const std::string& option) {
   const auto v = parseNumbers(text, 3, option);
   return {v[0], v[1], v[2]};
+}
+
+CLI::Validator atLeast(long long minimum) {
+  return CLI::Validator(
+      [minimum](std::string& text) -> std::string {
+        long long value = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+        if (ec != std::errc() || ptr != end || value < minimum) {
+          return "must be a whole number >= " + std::to_string(minimum) + ", got '" + text + "'";
+        }
+        return {};
+      },
+      ">=" + std::to_string(minimum));
+}
+
+void requireFiniteNumbers(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        errno = 0;
+        const double value = std::strtod(begin, &end);
+        if (end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
+          return "must be a finite number, got '" + text + "'";
+        }
+        return {};
+      },
+      "");
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_type_name().starts_with("FLOAT")) option->check(finite);
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    requireFiniteNumbers(*sub);
 }
 
 InterruptFlag::InterruptFlag()

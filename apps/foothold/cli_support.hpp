@@ -2,6 +2,7 @@
 // exit codes, and progress output.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <atomic>
 #include <csignal>
@@ -12,6 +13,16 @@ namespace foothold::cli {
 /// Exit codes of the tool: 0 success, 1 unexpected failure, 2 bad input
 /// (arguments, files, parameters), 3 simulation diverged.
 enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitSimulation = 3 };
+
+/// Validators with the tool's own messages ("must be at least 1, got 0"):
+/// counts, worker threads and sizes.
+[[nodiscard]] CLI::Validator atLeast(long long minimum);
+
+/// Gives every floating-point option of `app` and of its subcommands
+/// (recursively) a check that its value is a finite number: "nan", "inf" and
+/// numbers beyond the double range (1e309) are bad input, whatever the option.
+/// Call after the options are declared, before parsing.
+void requireFiniteNumbers(CLI::App& app);
 
 /// Parses "x,y" (metres or whatever the option documents); throws InputError
 /// naming `option` on anything but two finite numbers.

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   addReproduceCommand(app);
   addViewCommand(app);
   addRenderCommand(app);
+  requireFiniteNumbers(app);
 
   try {
     app.parse(argc, argv);
@@ -42,7 +43,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // The one contract for bad input: exit 2 and "foothold: error: ...".
+    std::cerr << "foothold: error: " << e.what() << "\nRun with --help for more information.\n";
     return kExitBadInput;
   } catch (const foothold::InputError& e) {
     std::cerr << "foothold: error: " << e.what() << '\n';

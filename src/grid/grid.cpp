@@ -17,11 +17,17 @@ void GridGeometry::validate() const {
     throw InputError("grid of " + std::to_string(rows) + " x " + std::to_string(cols) +
                      " cells exceeds the limit of " + std::to_string(kMaxGridCells) + " cells");
   }
-  if (!std::isfinite(resolution) || resolution <= 0.0) {
-    throw InputError("grid resolution must be a positive number of metres, got " +
-                     std::to_string(resolution));
+  if (!std::isfinite(resolution) || resolution <= 0.0 || resolution > kMaxGridResolution) {
+    throw InputError("grid resolution must be in (0, " + std::to_string(kMaxGridResolution) +
+                     "] m, got " + std::to_string(resolution));
   }
   if (!origin.allFinite()) throw InputError("grid origin must be finite");
+  const Eigen::Vector2d far_corner = origin + resolution * Eigen::Vector2d(cols - 1, rows - 1);
+  if (origin.cwiseAbs().maxCoeff() > kMaxGridCoordinate ||
+      far_corner.cwiseAbs().maxCoeff() > kMaxGridCoordinate) {
+    throw InputError("grid cells must lie within " + std::to_string(kMaxGridCoordinate) +
+                     " m of the world origin");
+  }
 }
 
 bool GridGeometry::sameAs(const GridGeometry& other) const noexcept {

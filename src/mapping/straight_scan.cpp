@@ -37,10 +37,12 @@ double medianHeight(const HeightGrid& terrain) {
 void StraightScanOptions::validate() const {
   require(start.allFinite() && end.allFinite(), "start and end must be finite");
   require((end - start).norm() > 0.0, "start and end of the path must differ");
-  require(std::isfinite(trunk_height) && trunk_height > 0.0,
-          "trunk height must be a positive number of metres, got " + std::to_string(trunk_height));
-  require(std::isfinite(speed) && speed > 0.0,
-          "speed must be a positive number of m/s, got " + std::to_string(speed));
+  // Beyond these bounds nothing is a walking robot's scan: a sensor a metre
+  // up sees nothing within its range, and 10 m/s leaves a frame per metre.
+  require(std::isfinite(trunk_height) && trunk_height > 0.0 && trunk_height <= 1.0,
+          "trunk height must be in (0, 1] m, got " + std::to_string(trunk_height));
+  require(std::isfinite(speed) && speed > 0.0 && speed <= 10.0,
+          "speed must be in (0, 10] m/s, got " + std::to_string(speed));
   require(std::isfinite(artifact_tolerance) && artifact_tolerance > 0.0,
           "artifact tolerance must be a positive number of metres, got " +
               std::to_string(artifact_tolerance));

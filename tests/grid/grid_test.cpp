@@ -60,6 +60,12 @@ TEST(GridGeometry, ValidateRejectsBadShapes) {
   EXPECT_THROW(geometry(5, 5, 0.01, std::numeric_limits<double>::infinity(), 0).validate(),
                InputError);
   EXPECT_NO_THROW(geometry(5, 5, 0.01, 0, 0).validate());
+  // Absurd sizes: a 1 km cell, a map a million kilometres away, a map whose
+  // far corner reaches beyond kMaxGridCoordinate.
+  EXPECT_THROW(geometry(5, 5, 1000.0, 0, 0).validate(), InputError);
+  EXPECT_THROW(geometry(5, 5, 0.01, 1e9, 0).validate(), InputError);
+  EXPECT_THROW(geometry(5, 5, 100.0, 0, kMaxGridCoordinate - 100.0).validate(), InputError);
+  EXPECT_NO_THROW(geometry(5, 5, kMaxGridResolution, -kMaxGridCoordinate, 0).validate());
 }
 
 TEST(Grid, CheckedAccessNamesTheIndex) {

@@ -212,8 +212,8 @@ TEST_F(LearningCli, LearnBadValidationOptionsExitTwo) {
       {"--folds 1", "--folds: 1 is not a number of folds"},
       {"--folds -2", "--folds: -2 is not a number of folds"},
       {"--ridge -0.1", "--ridge: -0.1 is not a finite number >= 0"},
-      {"--ridge nan", "--ridge: nan is not a finite number >= 0"},
-      {"--ridge inf", "--ridge: inf is not a finite number >= 0"},
+      {"--ridge nan", "--ridge: must be a finite number, got 'nan'"},
+      {"--ridge inf", "--ridge: must be a finite number, got 'inf'"},
       {"--folds 41", "only 40 distinct values of 'trial'"},
       {"--group-by terrain_seed", "column 'terrain_seed'"},
   };

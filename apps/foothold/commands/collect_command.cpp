@@ -5,9 +5,11 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -33,7 +35,7 @@ struct CollectOptions {
   bool resume = false;
   bool quick = false;
   std::size_t stop_after = 0;
-  double distance = 0.0;
+  double distance = std::numeric_limits<double>::quiet_NaN();  // unset: the strategy's
   std::string heights;
   std::string yaws_deg;
   std::string families;
@@ -58,7 +60,10 @@ void runCollect(const CollectOptions& o) {
       defaultCollectionProtocol(parseCollectionStrategy(o.strategy), o.quick);
   protocol.seed = o.seed;
   if (o.trials > 0) protocol.trials = o.trials;
-  if (o.distance > 0.0) {
+  if (!std::isnan(o.distance) && protocol.strategy == CollectionStrategy::kFamilies) {
+    throw InputError("--distance: the families strategy walks each scene's own path");
+  }
+  if (!std::isnan(o.distance)) {  // the protocol's validation checks the range
     protocol.random.distance = o.distance;
     protocol.primitives.distance = o.distance;
   }
@@ -138,9 +143,9 @@ void addCollectCommand(CLI::App& app) {
   sub->add_option("--trials", options->trials,
                   "Number of trials (default: random 100 walks; primitives one sweep, 560, more "
                   "repeats the sweep with new random offsets; families 10 per family).")
-      ->check(CLI::PositiveNumber);
+      ->check(atLeast(1));
   sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
-      ->check(CLI::NonNegativeNumber);
+      ->check(atLeast(0));
   sub->add_option("--seed", options->seed, "Base seed of the protocol (default 1).");
   sub->add_option("--shard", options->shard,
                   "Run only part k of n (k/n, 1-based; trials t with t mod n = k-1), for job "

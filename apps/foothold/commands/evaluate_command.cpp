@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
@@ -99,7 +100,7 @@ void addEvaluateCommand(CLI::App& app) {
       "OUT/surfaces/*.json. See docs/experiments.md.");
   sub->add_option("--runs", options->runs, "Runs (terrains) per condition (default 3).");
   sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
-      ->check(CLI::NonNegativeNumber);
+      ->check(atLeast(0));
   sub->add_option("--seed", options->seed,
                   "Base seed of the terrains and walks, and of a collection run here (default 1).");
   sub->add_option("--samples-random", options->samples_random,

@@ -15,6 +15,7 @@
 #include <system_error>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/control/gait_params.hpp"
 #include "foothold/core/error.hpp"
@@ -168,7 +169,7 @@ void addGauntletCommand(CLI::App& app) {
   options->walks_option = sub->add_option("--walks", options->walks,
                                           "Walks per family and planner (overrides --quick).");
   sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
-      ->check(CLI::NonNegativeNumber);
+      ->check(atLeast(0));
   sub->add_option("--seed", options->seed, "Base seed of the scenes and walks (default 1).");
   sub->add_option("--families", options->families,
                   "Comma-separated families (default: all of " + terrainFamilyNames() + ").");

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/viewer/offscreen_render.hpp"
@@ -81,7 +82,7 @@ void addRenderCommand(CLI::App& app) {
   o->time_option = sub->add_option("--time", o->time, "Draw the scene at this simulated time [s].");
   o->frames_option =
       sub->add_option("--frames", o->frames, "Draw N images spread evenly over the run.")
-          ->check(CLI::PositiveNumber);
+          ->check(atLeast(1));
   o->time_option->excludes(o->frames_option);
   sub->add_option("--out", o->out, "Output directory (created if missing).")->required();
   sub->add_option("--width", o->width, "Image width [px] (default 1280).");

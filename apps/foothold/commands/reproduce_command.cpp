@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/experiments/progress_line.hpp"
 #include "foothold/experiments/reproduction.hpp"
@@ -84,7 +85,7 @@ void addReproduceCommand(CLI::App& app) {
   sub->add_flag("--quick", options->quick,
                 "Smaller protocols (within 10 minutes on 2 cores; the full run within an hour).");
   sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
-      ->check(CLI::NonNegativeNumber);
+      ->check(atLeast(0));
   sub->add_option("--seed", options->seed, "Base seed of everything (default 1).");
   sub->add_flag("--no-sensor", options->no_sensor,
                 "Skip the Fig. 7 evaluation on the sensor's map.");

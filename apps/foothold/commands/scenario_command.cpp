@@ -10,6 +10,7 @@
 #include <numbers>
 #include <string>
 
+#include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
@@ -134,7 +135,7 @@ void addScenarioCommand(CLI::App& app) {
                   "The path (as `walk --path`; default the paper's \"forward 0.5; left 0.06; turn "
                   "45; forward 0.1\").");
   sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
-      ->check(CLI::NonNegativeNumber);
+      ->check(atLeast(0));
   sub->add_option("--plots", options->plots, "The figure script (default: scripts/plots).");
   sub->add_option("--out", options->out, "Output directory (created).")->required();
   sub->callback([options] { runScenario(*options); });

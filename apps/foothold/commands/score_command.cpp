@@ -40,6 +40,8 @@ struct ScoreOptions {
   std::string out;
   CLI::Option* resolution_option = nullptr;
   CLI::Option* origin_option = nullptr;
+  CLI::Option* k_option = nullptr;
+  CLI::Option* q_max_option = nullptr;
 };
 
 std::unique_ptr<FootholdPlanner> makePlanner(const ScoreOptions& o) {
@@ -65,6 +67,10 @@ std::unique_ptr<FootholdPlanner> makePlanner(const ScoreOptions& o) {
     }
     return std::make_unique<FootholdSelector>(
         std::make_shared<const DecisionSurface>(DecisionSurface::load(file)), params);
+  }
+  if (o.k_option->count() > 0 || o.q_max_option->count() > 0) {
+    throw InputError("--k and --q-max set a learned selector's Q; the " + kind +
+                     " planner has none (give --surface, or --selector learned)");
   }
   if (kind == "nominal") return std::make_unique<NominalPlanner>(o.window);
   if (kind == "random") {
@@ -163,13 +169,17 @@ void addScoreCommand(CLI::App& app) {
   sub->add_option("--foot-dir", options->foot_dir,
                   "Foot motion at touch-down fx,fy,fz in the map frame, for K3 (default 0,0,-1).");
   sub->add_option("--window", options->window, "Cells per side of the window, odd (default 15).");
-  sub->add_option("--k", options->k, "Weight of K4 in Q [1/m] (default 8).");
-  sub->add_option("--q-max", options->q_max, "Exclude cells with Q above this (default: none).");
-  sub->add_option("--certainty", options->certainty,
-                  "Certainty grid (CSV/PNG of the map's shape); cells below --min-certainty are "
-                  "excluded.");
+  options->k_option = sub->add_option("--k", options->k,
+                                      "Weight of K4 in Q [1/m], >= 0 (default 8; learned only).");
+  options->q_max_option = sub->add_option(
+      "--q-max", options->q_max, "Exclude cells with Q above this (default: none; learned only).");
+  CLI::Option* certainty =
+      sub->add_option("--certainty", options->certainty,
+                      "Certainty grid (CSV/PNG of the map's shape); cells below --min-certainty "
+                      "are excluded.");
   sub->add_option("--min-certainty", options->min_certainty,
-                  "Smallest acceptable certainty (default 2).");
+                  "Smallest acceptable certainty (default 2; with --certainty).")
+      ->needs(certainty);
   sub->add_option("--seed", options->seed, "Seed of the random planner (default 1).");
   sub->add_option("--out", options->out, "Output CSV of the per-cell assessment.")->required();
   sub->callback([options] { runScore(*options); });

@@ -106,23 +106,29 @@ void addTrainCommand(CLI::App& app) {
                   "Where the sample files go (default: OUT without .json, plus .data).");
   sub->add_option("--seed", options->seed, "Base seed of every collection (default 1).");
   sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")
-      ->check(CLI::NonNegativeNumber);
+      ->check(atLeast(0));
   sub->add_flag("--quick", options->quick,
                 "The small collection protocols (families 3 per family; a test-sized run).");
   sub->add_option("--family-trials", options->family_trials,
                   "Trials of the families collection (default 30 per family, 300).")
-      ->check(CLI::PositiveNumber);
+      ->check(atLeast(1));
   sub->add_option("--sources", options->sources,
                   "Collections pooled, comma-separated from families, random, primitives "
                   "(default families).");
-  sub->add_option("--basis", options->basis,
-                  "Fix the learner instead of searching: hinge or polynomial.")
-      ->check(CLI::IsMember({"hinge", "polynomial"}));
-  sub->add_option("--degree", options->degree, "With --basis polynomial: degree 1..3 (default 2).");
-  sub->add_option("--knots", options->knots, "With --basis hinge: knots per input (default 6).");
+  CLI::Option* basis = sub->add_option("--basis", options->basis,
+                                       "Fix the learner instead of searching: hinge or polynomial.")
+                           ->check(CLI::IsMember({"hinge", "polynomial"}));
+  // Without --basis the search chooses these: giving one is a mistake, not a
+  // setting to ignore.
+  sub->add_option("--degree", options->degree, "With --basis polynomial: degree 1..3 (default 2).")
+      ->needs(basis);
+  sub->add_option("--knots", options->knots, "With --basis hinge: knots per input (default 6).")
+      ->needs(basis);
   sub->add_flag("--interactions", options->interactions,
-                "With --basis hinge: add the pairwise products of the inputs.");
-  sub->add_option("--lambda", options->lambda, "With --basis: ridge penalty (default 0.01).");
+                "With --basis hinge: add the pairwise products of the inputs.")
+      ->needs(basis);
+  sub->add_option("--lambda", options->lambda, "With --basis: ridge penalty (default 0.01).")
+      ->needs(basis);
   sub->add_option("--folds", options->folds,
                   "Cross-validation folds, by trial (default 5; at least 2).");
   sub->add_option("--cv-seed", options->cv_seed, "Seed of the fold assignment (default 1).");

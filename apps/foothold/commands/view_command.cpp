@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/viewer/run_directory.hpp"
@@ -41,7 +42,7 @@ void addViewCommand(CLI::App& app) {
                   "Save the window's image (PNG) after --after-frames frames and exit.");
   sub->add_option("--after-frames", o->after_frames,
                   "Frames to draw before the screenshot (default 30).")
-      ->check(CLI::PositiveNumber);
+      ->check(atLeast(1));
   sub->add_option("--width", o->width, "Window width [px] (default 1280).")
       ->check(CLI::Range(64, 8192));
   sub->add_option("--height", o->height, "Window height [px] (default 800).")

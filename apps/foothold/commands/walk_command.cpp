@@ -215,7 +215,7 @@ void addWalkCommand(CLI::App& app) {
                   "close the window.");
   sub->add_option("--after-frames", options->after_frames,
                   "With --screenshot: frames to draw first (default 30).")
-      ->check(CLI::PositiveNumber);
+      ->check(atLeast(1));
   sub->callback([options] {
     if (options->terrain_file.empty() && options->kind.empty() && options->family.empty()) {
       throw InputError("walk: give --terrain FILE, --kind KIND or --family NAME");

@@ -24,6 +24,12 @@ namespace foothold {
 /// a file or a parameter asking for more is treated as malformed input.
 inline constexpr std::size_t kMaxGridCells = 64u * 1024u * 1024u;
 
+/// Largest cell side [m] and largest distance of any cell from the world
+/// origin [m]: beyond these a map is not a terrain map a robot steps on, and
+/// coordinates lose the millimetres foothold selection works in.
+inline constexpr double kMaxGridResolution = 100.0;
+inline constexpr double kMaxGridCoordinate = 1e6;
+
 /// Row/column address of a cell.
 struct CellIndex {
   int row = 0;
@@ -39,7 +45,8 @@ struct GridGeometry {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< centre of cell (0, 0) [m]
 
   /// Throws InputError unless rows, cols > 0, rows·cols ≤ kMaxGridCells,
-  /// resolution is finite and > 0 and origin is finite.
+  /// resolution is in (0, kMaxGridResolution] and every cell centre lies
+  /// within kMaxGridCoordinate of the world origin on each axis.
   void validate() const;
   [[nodiscard]] std::size_t cellCount() const noexcept {
     return static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);

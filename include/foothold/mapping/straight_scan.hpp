@@ -28,10 +28,10 @@ struct StraightScanOptions {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< trunk path start [m]
   Eigen::Vector2d end = Eigen::Vector2d::Zero();    ///< trunk path end [m], ≠ start
   /// Height of the trunk frame origin above the terrain's median height [m],
-  /// > 0. Not the robot module's trunk clearance: Ragno's 4 cm clearance plus
+  /// (0, 1]. Not the robot module's trunk clearance: Ragno's 4 cm clearance plus
   /// half its 4 cm thickness gives the default.
   double trunk_height = 0.06;
-  double speed = 0.05;     ///< walking speed [m/s], > 0
+  double speed = 0.05;     ///< walking speed [m/s], (0, 10]
   std::uint64_t seed = 1;  ///< seed of the sensor's noise and artifacts
   /// A cell counts as an artifact cell when an injected point in it is
   /// farther than this from the true height, and the artifact survives when

@@ -1,0 +1,73 @@
+// The command line's one contract for bad input, over every kind of bad
+// value: exit 2 and a line "foothold: error: ..." naming the option, before
+// any work is done. Out-of-range numbers (nan, inf, 1e309), zero or negative
+// counts, absurd sizes, and options that the rest of the command line would
+// silently ignore.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "experiments/experiments_test_support.hpp"
+
+namespace foothold {
+namespace {
+
+using testing_support::runCli;
+using testing_support::ScratchDirectory;
+
+struct BadInput {
+  std::string arguments;  ///< after `foothold`; MAP is replaced by a terrain file
+  std::string names;      ///< what the error message must contain
+};
+
+class ExitCodeContract : public ScratchDirectory {};
+
+TEST_F(ExitCodeContract, EveryBadValueIsExitTwoWithTheToolsErrorLine) {
+  const std::string map = (dir_ / "map.csv").string();
+  ASSERT_EQ(runCli("terrain --kind flat --size-m 0.4,0.4 --out " + map).exit_code, 0);
+  const std::string out = (dir_ / "out").string();
+  const std::vector<BadInput> cases = {
+      // Not finite, whatever the option.
+      {"terrain --kind rough --height nan --out OUT.csv", "--height"},
+      {"terrain --kind rough --resolution inf --out OUT.csv", "--resolution"},
+      {"terrain --kind rough --yaw-deg 1e309 --out OUT.csv", "--yaw-deg"},
+      {"scan --terrain MAP --speed -inf --out OUT.csv", "--speed"},
+      {"walk --kind flat --approach-scan nan --out OUT", "--approach-scan"},
+      {"evaluate --distance nan --out OUT", "--distance"},
+      {"render OUT --distance nan --out OUT", "--distance"},
+      // Counts: zero or negative is an error, not a default.
+      {"collect --strategy primitives --trials 0 --out OUT.csv", "--trials"},
+      {"collect --strategy primitives --jobs -1 --out OUT.csv", "--jobs"},
+      {"gauntlet --jobs -2 --out OUT", "--jobs"},
+      {"train --family-trials 0 --out OUT.json", "--family-trials"},
+      // Out of range or absurd.
+      {"scan --terrain MAP --trunk-height 5 --out OUT.csv", "trunk height"},
+      {"features --map MAP --resolution 1e12 --foot-dir 0,0,-1 --nominal 0.2,0.2 --out OUT.csv",
+       "resolution"},
+      {"collect --strategy primitives --distance -1 --out OUT.csv", "distance"},
+      {"walk --kind flat --approach-scan 11 --out OUT", "approach_scan"},
+      // Options the command would otherwise ignore.
+      {"collect --strategy families --distance 0.3 --out OUT.csv", "--distance"},
+      {"train --degree 2 --out OUT.json", "--basis"},
+      {"train --lambda 0.1 --out OUT.json", "--basis"},
+      {"score --map MAP --selector heuristic --nominal 0.2,0.2 --k 4 --out OUT.csv", "--k"},
+      {"score --map MAP --selector heuristic --nominal 0.2,0.2 --min-certainty 3 --out OUT.csv",
+       "--certainty"},
+  };
+  for (BadInput c : cases) {
+    for (const auto& [token, value] : {std::pair{"MAP", map}, std::pair{"OUT", out}}) {
+      for (std::size_t at = c.arguments.find(token); at != std::string::npos;
+           at = c.arguments.find(token, at + value.size())) {
+        c.arguments.replace(at, std::string(token).size(), value);
+      }
+    }
+    const auto run = runCli(c.arguments);
+    EXPECT_EQ(run.exit_code, 2) << c.arguments << "\n" << run.output;
+    EXPECT_EQ(run.output.rfind("foothold: error: ", 0), 0u) << c.arguments << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.names), std::string::npos) << c.arguments << "\n" << run.output;
+  }
+}
+
+}  // namespace
+}  // namespace foothold
