@@ -142,7 +142,8 @@ const ConditionSummary* EvaluationResult::find(std::string_view name) const noex
 
 EvaluationResult runEvaluation(const std::vector<EvaluationCondition>& conditions,
                                const EvaluationProtocol& protocol, int jobs,
-                               const std::function<void(std::size_t, std::size_t)>& progress) {
+                               const std::function<void(std::size_t, std::size_t)>& progress,
+                               const std::atomic<bool>* stop) {
   protocol.validate();
   const auto start = std::chrono::steady_clock::now();
   const auto runs = static_cast<std::size_t>(protocol.runs);
@@ -173,6 +174,8 @@ EvaluationResult runEvaluation(const std::vector<EvaluationCondition>& condition
   std::size_t done = 0;
   ParallelOptions parallel;
   parallel.jobs = jobs;
+  const auto stopped = [stop] { return stop != nullptr && stop->load(); };
+  parallel.stop_requested = stopped;
   forEachTrial(items, parallel, [&](std::size_t item) {
     const std::size_t c = item / runs, r = item % runs;
     const EvaluationCondition& condition = conditions[c];
@@ -183,6 +186,7 @@ EvaluationResult runEvaluation(const std::vector<EvaluationCondition>& condition
     setup.map_source = protocol.map_source;
     setup.seed = deriveSeed(protocol.seed, SeedStream::kEvaluationRun, r);
     setup.record_trajectory = false;
+    setup.stop = stop;
     EvaluationRun run;
     run.run = static_cast<int>(r);
     run.terrain_seed = condition.flat_terrain ? 0 : terrain_seeds[r];
@@ -207,6 +211,10 @@ EvaluationResult runEvaluation(const std::vector<EvaluationCondition>& condition
     ++done;
     if (progress) progress(done, items.size());
   });
+  if (stopped()) {
+    throw InputError("evaluation interrupted after " + std::to_string(done) + " of " +
+                     std::to_string(items.size()) + " walks; nothing written");
+  }
 
   EvaluationResult result;
   result.protocol = protocol;

@@ -97,7 +97,8 @@ Fig7PipelineResult runFig7Pipeline(const Fig7PipelineOptions& options) {
                     fmt::format("evaluate ({} map)", toString(options.evaluation.map_source)));
   result.evaluation = runEvaluation(
       fig7Conditions(result.surfaces, options.evaluation), options.evaluation, options.jobs,
-      [&line](std::size_t done, std::size_t total) { line.update(done, total, 0, "walks"); });
+      [&line](std::size_t done, std::size_t total) { line.update(done, total, 0, "walks"); },
+      options.stop);
   line.finish();
   writeEvaluation(result.evaluation, options.out, options.stem);
 

@@ -474,6 +474,10 @@ WalkResult runWalk(const WalkSetup& setup) {
       result.timed_out = true;
       break;
     }
+    if (setup.stop != nullptr && setup.stop->load(std::memory_order_relaxed)) {
+      result.stopped = true;
+      break;
+    }
     const RobotCommand& command = controller.update(sim.sensors());
     const FootContacts contacts = footContacts();
     const std::size_t closed_before = stances.stances().size();
@@ -564,6 +568,7 @@ void writeNumber(std::ostream& out, double v) {
 std::string endReason(const WalkResult& r) {
   if (r.completed) return "completed";
   if (r.timed_out) return "timed out";
+  if (r.stopped) return "stopped";
   return std::string(toString(r.status));
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -129,6 +130,9 @@ TEST_F(Fig7Evaluation, WalksEveryConditionOnTheSameTerrainsAndWritesTheTable) {
 
   const EvaluationResult one = runEvaluation(conditions, protocol, 1);
   const EvaluationResult two = runEvaluation(conditions, protocol, 2);
+  // A raised stop (a signal) interrupts it: no partial result.
+  const std::atomic<bool> stop{true};
+  EXPECT_THROW((void)runEvaluation(conditions, protocol, 2, {}, &stop), InputError);
   ASSERT_EQ(one.conditions.size(), 4u);
   for (std::size_t c = 0; c < 3; ++c) {
     const ConditionSummary& s = one.conditions[c];

@@ -96,6 +96,28 @@ TEST_F(WalkCommand, WalksATerrainFileFromAGivenStart) {
   EXPECT_EQ(j["planner"], "heuristic");
 }
 
+// SIGTERM (a scheduler, `kill`) or SIGINT (Ctrl-C) mid-walk: the walk ends
+// at once, nothing is written, and the exit status says interrupted.
+TEST_F(WalkCommand, ASignalStopsALongWalkWithoutResults) {
+  const fs::path out = dir_ / "run";
+  const std::string command = std::string("sh -c '") + FOOTHOLD_CLI_PATH +
+                              " walk --kind rough --seed 1 --path \"forward 3\" --out " +
+                              out.string() + " & p=$!; until [ -d " + out.string() +
+                              " ]; do sleep 0.05; done; sleep 0.3; kill -TERM $p; wait $p; "
+                              "echo exit=$?' 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  std::array<char, 512> buffer{};
+  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr)
+    output += buffer.data();
+  pclose(pipe);
+  EXPECT_NE(output.find("walk: stopped by a signal"), std::string::npos) << output;
+  EXPECT_NE(output.find("exit=130"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "stances.csv"));
+}
+
 TEST_F(WalkCommand, BadArgumentsAreErrorsWithoutResults) {
   const fs::path out = dir_ / "run";
   for (const std::string& args :

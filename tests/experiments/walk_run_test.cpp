@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -335,6 +336,18 @@ TEST(WalkRunTest, TheApproachScanMapsTheGroundOfTheFirstStridesOnTheSensorMap) {
   ASSERT_GT(searched, 12);
   EXPECT_GE(by_hand.steps_not_achievable, 6);  // at least the first stride of each tripod
   EXPECT_LE(20 * approached.steps_not_achievable, searched);  // at most 5 %
+}
+
+// A raised stop ends the walk within the step: stopped, not completed.
+TEST(WalkRunTest, AStopEndsTheWalkAtOnce) {
+  WalkSetup setup = setupFor(plane(1.0), "forward 0.3");
+  const std::atomic<bool> stop{true};
+  setup.stop = &stop;
+  const WalkResult r = runWalk(setup);
+  EXPECT_TRUE(r.stopped);
+  EXPECT_FALSE(r.completed);
+  EXPECT_FALSE(r.fell);
+  EXPECT_LT(r.sim_time, 0.05);
 }
 
 TEST(WalkRunTest, RejectsBadSetups) {

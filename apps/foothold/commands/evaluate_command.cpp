@@ -65,6 +65,8 @@ void runEvaluate(const EvaluateOptions& o) {
       findPlotTool(o.plots.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.plots));
   options.plots = plots.tool;
 
+  const InterruptFlag interrupt;
+  options.stop = interrupt.flag();
   const Fig7PipelineResult r = runFig7Pipeline(options);
   for (const LearnedSurface& s : r.surfaces) {
     if (!s.surface)

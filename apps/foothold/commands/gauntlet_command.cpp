@@ -27,12 +27,6 @@
 namespace foothold::cli {
 namespace {
 
-std::atomic<bool> g_gauntlet_interrupted{false};
-
-extern "C" void onGauntletInterrupt(int /*signal*/) {
-  g_gauntlet_interrupted.store(true);
-}
-
 struct GauntletCommandOptions {
   bool quick = false;
   int walks = 0;
@@ -72,6 +66,9 @@ std::string number(double v, int digits) {
 }
 
 void runGauntletCommand(const GauntletCommandOptions& o) {
+  // SIGINT and SIGTERM stop the benchmark between walks (and a collection of
+  // the learned surface, resumably).
+  const InterruptFlag interrupt;
   GauntletOptions options;
   options.walks = o.walks_option->count() > 0 ? o.walks : gauntletWalks(o.quick);
   options.seed = o.seed;
@@ -111,9 +108,8 @@ void runGauntletCommand(const GauntletCommandOptions& o) {
         std::cout << "gauntlet: learning the learned planner's surface (quick primitive "
                      "collection) into "
                   << (out / "learned").string() << '\n';
-        planner.spec.surface =
-            learnBenchmarkSurface(out / "learned", o.seed, o.jobs,
-                                  interactive ? &std::cerr : nullptr, &g_gauntlet_interrupted);
+        planner.spec.surface = learnBenchmarkSurface(
+            out / "learned", o.seed, o.jobs, interactive ? &std::cerr : nullptr, interrupt.flag());
       }
     } else if (name == "nominal" || name == "random" || name == "heuristic") {
       planner.spec = parsePlannerSpec(name);
@@ -129,7 +125,7 @@ void runGauntletCommand(const GauntletCommandOptions& o) {
   options.progress = [&line](std::size_t done, std::size_t total) {
     line.update(done, total, 0, "walks");
   };
-  options.stop_requested = [] { return g_gauntlet_interrupted.load(); };
+  options.stop_requested = [&interrupt] { return interrupt.raised(); };
   const GauntletResult r = runGauntlet(options);
   line.finish();
   writeGauntlet(r, out);
@@ -191,19 +187,7 @@ void addGauntletCommand(CLI::App& app) {
                   "The figure script (default: $FOOTHOLD_PLOTS, else scripts/plots of the source "
                   "tree).");
   sub->add_option("--out", options->out, "Output directory (created).")->required();
-  sub->callback([options] {
-    auto previous_int = std::signal(SIGINT, onGauntletInterrupt);
-    auto previous_term = std::signal(SIGTERM, onGauntletInterrupt);
-    try {
-      runGauntletCommand(*options);
-    } catch (...) {
-      std::signal(SIGINT, previous_int);
-      std::signal(SIGTERM, previous_term);
-      throw;
-    }
-    std::signal(SIGINT, previous_int);
-    std::signal(SIGTERM, previous_term);
-  });
+  sub->callback([options] { runGauntletCommand(*options); });
 }
 
 }  // namespace foothold::cli

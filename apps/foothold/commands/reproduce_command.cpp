@@ -23,12 +23,6 @@
 namespace foothold::cli {
 namespace {
 
-std::atomic<bool> g_reproduce_interrupted{false};
-
-extern "C" void onReproduceInterrupt(int /*signal*/) {
-  g_reproduce_interrupted.store(true);
-}
-
 struct ReproduceCommandOptions {
   bool quick = false;
   int jobs = 0;
@@ -47,19 +41,12 @@ void runReproduce(const ReproduceCommandOptions& o) {
   if (!o.plots.empty()) options.plot_script = o.plots;
   options.log = &std::cout;
   if (::isatty(::fileno(stderr)) != 0) options.progress = &std::cerr;
-  options.stop = &g_reproduce_interrupted;
+  const InterruptFlag interrupt;
+  options.stop = interrupt.flag();
   options.render_walk = [](const std::filesystem::path& run_dir, const std::filesystem::path& png) {
     renderOverview(loadRunDirectory(run_dir).recording, png);
   };
-  auto previous = std::signal(SIGINT, onReproduceInterrupt);
-  ReproduceResult r;
-  try {
-    r = reproducePaper(options);
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    throw;
-  }
-  std::signal(SIGINT, previous);
+  const ReproduceResult r = reproducePaper(options);
   std::cout << "\nfindings:\n";
   for (std::size_t k = 0; k < r.findings.size(); ++k) {
     std::cout << fmt::format("  {:>2}. [{}] {}: {}\n", k + 1, toString(r.findings[k].verdict),

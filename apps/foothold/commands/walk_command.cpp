@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
@@ -90,6 +91,8 @@ WalkResult runWalkWithViewer(WalkSetup& setup, const ViewerOptions& viewer) {
 }
 
 void runWalkCommand(const WalkOptions& o) {
+  // From here on SIGINT and SIGTERM end the walk cleanly, with no result files.
+  const InterruptFlag interrupt;
   WalkSetup setup;
   if (!o.robot.empty()) setup.model = loadHexapodModel(o.robot);
   if (!o.gait.empty()) setup.gait = loadGaitParams(o.gait);
@@ -129,7 +132,16 @@ void runWalkCommand(const WalkOptions& o) {
   ViewerOptions viewer;
   viewer.after_frames = o.after_frames;
   if (!o.screenshot.empty()) viewer.screenshot = std::filesystem::path(o.screenshot);
+  setup.stop = interrupt.flag();
   const WalkResult r = o.view ? runWalkWithViewer(setup, viewer) : runWalk(setup);
+  if (r.stopped) {
+    // No result files: a stopped walk is not a result.
+    std::cout << fmt::format("walk: stopped by a signal after {:.2f} s; nothing written\n",
+                             r.sim_time)
+              << std::flush;
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+  }
   writeWalkResults(r, setup, dir);
   const std::string end =
       r.completed ? "completed" : (r.timed_out ? "timed out" : std::string(toString(r.status)));

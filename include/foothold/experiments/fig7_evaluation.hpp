@@ -18,6 +18,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -141,10 +142,13 @@ struct EvaluationResult {
 
 /// Runs every available condition × run on `jobs` threads (0 = one per
 /// core); `progress(done, total)` after each walk (serialised). The result
-/// does not depend on the number of jobs.
+/// does not depend on the number of jobs. When `stop` is raised, the
+/// running walks end, no further walk starts, and an InputError says the
+/// evaluation was interrupted (there is no partial result).
 [[nodiscard]] EvaluationResult runEvaluation(
     const std::vector<EvaluationCondition>& conditions, const EvaluationProtocol& protocol,
-    int jobs = 0, const std::function<void(std::size_t, std::size_t)>& progress = {});
+    int jobs = 0, const std::function<void(std::size_t, std::size_t)>& progress = {},
+    const std::atomic<bool>* stop = nullptr);
 
 /// Writes DIR/<stem>.csv (condition,runs,mean_total_slip,std_total_slip,
 /// mean_slip,falls,steps_not_achievable; "nan" for an unavailable condition)

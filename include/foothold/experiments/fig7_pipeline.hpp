@@ -32,11 +32,13 @@ struct Fig7PipelineOptions {
       defaultCollectionProtocol(CollectionStrategy::kPrimitives);
   LearningParams learning;
   EvaluationProtocol evaluation;
-  std::string stem = "fig7";                ///< names of the result files
-  int jobs = 0;                             ///< worker threads; 0 = one per core
-  std::ostream* progress = nullptr;         ///< progress lines (a terminal), or nullptr
-  const std::atomic<bool>* stop = nullptr;  ///< interrupts a collection (kept for resuming)
-  std::optional<PlotTool> plots;            ///< unset = no figure
+  std::string stem = "fig7";         ///< names of the result files
+  int jobs = 0;                      ///< worker threads; 0 = one per core
+  std::ostream* progress = nullptr;  ///< progress lines (a terminal), or nullptr
+  /// Interrupts a collection (its journal is kept for resuming) or the
+  /// evaluation (nothing written).
+  const std::atomic<bool>* stop = nullptr;
+  std::optional<PlotTool> plots;  ///< unset = no figure
 };
 
 /// What the pipeline produced.

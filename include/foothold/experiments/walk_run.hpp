@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -130,6 +131,9 @@ struct WalkSetup {
   /// record_scene: called on runWalk's thread after each recorded frame with
   /// the recording so far (the live viewer copies what is new); may be empty.
   std::function<void(const WalkRecording&)> on_recording_frame;
+  /// Asked every physics step when set: true ends the walk at once, with
+  /// WalkResult::stopped (a signal, a caller's deadline). Not owned.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// Default start: level, facing +x, centred in y, 0.25 m in from the low-x
@@ -154,6 +158,7 @@ struct WalkResult {
   SimulationStatus status = SimulationStatus::kRunning;  ///< kRunning: ended normally or timed out
   bool completed = false;                                ///< the controller finished the whole path
   bool timed_out = false;  ///< the walk exceeded the controller's duration bound
+  bool stopped = false;    ///< WalkSetup::stop ended the walk before its end
   bool fell = false;
   double fall_time = std::numeric_limits<double>::quiet_NaN();  ///< [s]
   FallCause fall_cause;  ///< why it fell (kNone without a fall; fall_cause.hpp)
