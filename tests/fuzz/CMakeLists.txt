@@ -6,12 +6,15 @@
 # The fuzz build is core-only, so the readers of the simulation's engine
 # file and of a collection's journal and sidecar, which belong to the `sim`
 # and `experiments` modules, are compiled into their harness from their own
-# source files: none of them touches ODE or runs a walk.
+# source files: none of them touches ODE or runs a walk. The viewer
+# recording is one of them too.
+find_package(ZLIB REQUIRED)
 set(fuzz_targets fuzz_map_csv fuzz_map_png fuzz_config_yaml fuzz_samples_csv fuzz_model_json
-    fuzz_walk_path fuzz_collection_files)
+    fuzz_walk_path fuzz_collection_files fuzz_recording)
 set(fuzz_extra_sources_fuzz_config_yaml
     ${PROJECT_SOURCE_DIR}/src/sim/simulation_yaml.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/simulation_params.cpp)
+set(fuzz_extra_sources_fuzz_recording ${PROJECT_SOURCE_DIR}/src/experiments/walk_recording.cpp)
 set(fuzz_extra_sources_fuzz_collection_files
     ${PROJECT_SOURCE_DIR}/src/experiments/sample_journal.cpp
     ${PROJECT_SOURCE_DIR}/src/experiments/sample_files.cpp)
@@ -21,4 +24,7 @@ foreach(target ${fuzz_targets})
   target_link_libraries(${target} PRIVATE foothold::grid foothold::robot foothold::mapping
     foothold::learning foothold::control foothold_compile_options)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  if(target STREQUAL "fuzz_recording")
+    target_link_libraries(${target} PRIVATE ZLIB::ZLIB)
+  endif()
 endforeach()
