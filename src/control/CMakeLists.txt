@@ -1,4 +1,4 @@
-set(control_sources trunk_pose.cpp gait_params.cpp walk_path.cpp foothold_provider.cpp
+set(control_sources gait_params.cpp walk_path.cpp foothold_provider.cpp
     standing_pose.cpp stance_recorder.cpp trunk_clearance.cpp walking_controller.cpp
     kinematic_robot.cpp)
 set(control_depends foothold::robot foothold::features foothold::grid Eigen3::Eigen)

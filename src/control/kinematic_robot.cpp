@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "foothold/control/trunk_pose.hpp"
+#include "foothold/robot/trunk_pose.hpp"
 
 namespace foothold {
 

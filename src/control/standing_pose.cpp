@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "foothold/control/trunk_clearance.hpp"
-#include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/robot/trunk_pose.hpp"
 
 namespace foothold {
 

@@ -6,9 +6,9 @@
 #include <string>
 
 #include "foothold/control/trunk_clearance.hpp"
-#include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/leg_kinematics.hpp"
+#include "foothold/robot/trunk_pose.hpp"
 
 namespace foothold {
 namespace {

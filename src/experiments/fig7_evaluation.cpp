@@ -9,11 +9,11 @@
 #include <optional>
 
 #include "foothold/core/atomic_file.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/experiment_seeds.hpp"
 #include "foothold/experiments/parallel_trials.hpp"
 #include "foothold/learning/cross_validation.hpp"
-#include "foothold/learning/csv_table.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 
 namespace foothold {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <system_error>
 
+#include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/progress_line.hpp"
 #include "foothold/experiments/sample_collection.hpp"
@@ -12,14 +13,6 @@
 
 namespace foothold {
 namespace {
-
-void createDirectory(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    throw InputError("cannot create directory '" + dir.string() + "'");
-  }
-}
 
 bool reusable(const CollectionProtocol& protocol, const std::filesystem::path& path) {
   std::error_code ec;
@@ -62,7 +55,7 @@ double collectOrReuse(const CollectionProtocol& protocol, const std::filesystem:
 
 Fig7PipelineResult runFig7Pipeline(const Fig7PipelineOptions& options) {
   options.evaluation.validate();
-  createDirectory(options.out);
+  createDirectories(options.out);
   Fig7PipelineResult result;
 
   // 1. Samples.
@@ -83,7 +76,7 @@ Fig7PipelineResult runFig7Pipeline(const Fig7PipelineOptions& options) {
                                              TerrainInput::kK3};
   const SampleSet random_samples = loadSampleSet(result.samples_random, all_inputs);
   const SampleSet primitive_samples = loadSampleSet(result.samples_primitives, all_inputs);
-  createDirectory(options.out / "surfaces");
+  createDirectories(options.out / "surfaces");
   for (const SurfaceVariant& variant : paperSurfaceVariants()) {
     const SampleSet& samples =
         variant.data == CollectionStrategy::kRandom ? random_samples : primitive_samples;

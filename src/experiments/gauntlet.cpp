@@ -9,13 +9,13 @@
 
 #include "foothold/control/walk_path.hpp"
 #include "foothold/core/atomic_file.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/experiment_seeds.hpp"
 #include "foothold/experiments/fig7_evaluation.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/experiments/parallel_trials.hpp"
 #include "foothold/grid/map_io.hpp"
-#include "foothold/learning/csv_table.hpp"
 #include "foothold/sim/hexapod_simulation.hpp"
 #include "json_fields.hpp"
 

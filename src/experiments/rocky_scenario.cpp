@@ -6,11 +6,12 @@
 #include <numbers>
 
 #include "foothold/core/atomic_file.hpp"
+#include "foothold/core/csv_table.hpp"
+#include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/experiment_seeds.hpp"
 #include "foothold/experiments/parallel_trials.hpp"
 #include "foothold/grid/map_io.hpp"
-#include "foothold/learning/csv_table.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 
 namespace foothold {
@@ -92,11 +93,8 @@ RockyScenarioResult runRockyScenario(const RockyScenarioParams& params,
 }
 
 void writeRockyScenario(const RockyScenarioResult& result, const std::filesystem::path& dir) {
-  for (const auto* sub : {"nominal", "learned"}) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir / sub, ec);
-    if (ec) throw InputError("cannot create directory '" + (dir / sub).string() + "'");
-  }
+  for (const auto* sub : {"nominal", "learned"})
+    createDirectories(dir / sub);
   writeWalkResults(result.nominal.result, result.nominal.setup, dir / "nominal");
   writeWalkResults(result.learned.result, result.learned.setup, dir / "learned");
   saveHeightGrid(result.terrain.heights, dir / "terrain.csv");

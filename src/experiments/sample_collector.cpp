@@ -9,10 +9,10 @@
 
 #include "foothold/control/standing_pose.hpp"
 #include "foothold/control/walk_path.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/experiment_seeds.hpp"
 #include "foothold/features/terrain_descriptors.hpp"
-#include "foothold/learning/csv_table.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 
 namespace foothold {

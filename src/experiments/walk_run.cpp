@@ -16,15 +16,15 @@
 
 #include "foothold/control/planner_foothold_provider.hpp"
 #include "foothold/control/standing_pose.hpp"
-#include "foothold/control/trunk_pose.hpp"
 #include "foothold/control/walking_controller.hpp"
 #include "foothold/core/atomic_file.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/shipped_files.hpp"
-#include "foothold/learning/csv_table.hpp"
 #include "foothold/mapping/heightfield_raycaster.hpp"
 #include "foothold/mapping/online_terrain_map.hpp"
 #include "foothold/mapping/structured_light_sensor.hpp"
+#include "foothold/robot/trunk_pose.hpp"
 #include "json_fields.hpp"
 
 namespace foothold {
@@ -43,24 +43,6 @@ std::uint64_t drawSeed() {
   const auto clock = static_cast<std::uint64_t>(
       std::chrono::high_resolution_clock::now().time_since_epoch().count());
   return (static_cast<std::uint64_t>(device()) << 32) ^ device() ^ (clock * 0x9e3779b97f4a7c15ULL);
-}
-
-std::unique_ptr<FootholdPlanner> makePlanner(const PlannerSpec& spec, std::uint64_t seed) {
-  switch (spec.kind) {
-    case PlannerSpec::Kind::kNominal:
-      return std::make_unique<NominalPlanner>(spec.nominal_window);
-    case PlannerSpec::Kind::kRandom:
-      return std::make_unique<RandomPlanner>(spec.random, seed);
-    case PlannerSpec::Kind::kHeuristic:
-      return std::make_unique<HeuristicPlanner>(spec.heuristic);
-    case PlannerSpec::Kind::kLearned:
-      if (spec.model) return std::make_unique<SlipModelSelector>(spec.model, spec.selector);
-      if (!spec.surface) {
-        throw InputError("planner: the learned planner needs a decision surface or a slip model");
-      }
-      return std::make_unique<FootholdSelector>(spec.surface, spec.selector);
-  }
-  throw InputError("planner: unknown kind");
 }
 
 // The simulated structured-light sensor on the trunk, feeding the robot's
@@ -253,49 +235,9 @@ void validateSetup(const WalkSetup& setup) {
 
 }  // namespace
 
-std::string_view toString(PlannerSpec::Kind kind) noexcept {
-  switch (kind) {
-    case PlannerSpec::Kind::kNominal:
-      return "nominal";
-    case PlannerSpec::Kind::kRandom:
-      return "random";
-    case PlannerSpec::Kind::kHeuristic:
-      return "heuristic";
-    case PlannerSpec::Kind::kLearned:
-      return "learned";
-  }
-  return "?";
-}
-
 PlannerSpec parsePlannerSpec(std::string_view text) {
-  PlannerSpec spec;
-  if (text == "nominal") {
-    spec.kind = PlannerSpec::Kind::kNominal;
-  } else if (text == "random") {
-    spec.kind = PlannerSpec::Kind::kRandom;
-  } else if (text == "heuristic") {
-    spec.kind = PlannerSpec::Kind::kHeuristic;
-  } else {
-    const std::filesystem::path path =
-        text == "learned" ? defaultLearnedModelPath() : std::filesystem::path{std::string(text)};
-    if (path.extension() != ".json") {
-      throw InputError("planner: '" + std::string(text) +
-                       "' is not nominal, random, heuristic, learned or a decision-surface or "
-                       "slip-model .json file");
-    }
-    if (text == "learned" && !std::filesystem::exists(path)) {
-      throw InputError("planner learned: the default model " + path.string() +
-                       " does not exist (train one with `foothold train --out FILE` and set "
-                       "FOOTHOLD_MODEL, or give the model file as the planner)");
-    }
-    spec.kind = PlannerSpec::Kind::kLearned;
-    if (modelFileKind(path) == kSlipModelKind) {
-      spec.model = std::make_shared<const SlipModel>(loadSlipModel(path));
-    } else {
-      spec.surface = std::make_shared<const DecisionSurface>(DecisionSurface::load(path));
-    }
-  }
-  return spec;
+  return plannerSpecFromText(
+      text, text == "learned" ? defaultLearnedModelPath() : std::filesystem::path());
 }
 
 std::filesystem::path defaultLearnedModelPath() {
@@ -329,106 +271,84 @@ Eigen::Vector3d defaultStart(const HeightGrid& terrain, const HexapodModel& mode
   return {x, y, 0.0};
 }
 
-WalkResult runWalk(const WalkSetup& setup) {
-  validateSetup(setup);
-  const auto wall_start = std::chrono::steady_clock::now();
-  WalkResult result;
-  result.seeded = setup.seed.has_value();
-  result.seed = setup.seed.value_or(drawSeed());
-  const HexapodModel& model = setup.model;
+namespace {
 
-  HexapodSimulation sim(model, setup.terrain, setup.sim, result.seed);
-  result.start = setup.start.value_or(defaultStart(setup.terrain, model, setup.sim));
-  // The start posture: six footholds chosen by the run's planner (its own
-  // instance, so that the walk's random draws do not depend on it).
-  const StandingPose standing = [&] {
-    std::unique_ptr<FootholdPlanner> start_planner =
-        makePlanner(setup.planner, result.seed ^ 0x2545f4914f6cdd1dULL);
-    PlannerFootholdProvider start_provider(model, *start_planner, setup.terrain);
-    return chooseStandingPose(model, setup.gait, start_provider, result.start.head<2>(),
-                              result.start.z(), setup.start_area);
-  }();
-  result.stood = Eigen::Vector3d(standing.trunk_pose.translation().x(),
-                                 standing.trunk_pose.translation().y(), result.start.z());
-  result.start_trunk_height = standing.trunk_height;
-  sim.place(standing.trunk_pose, standing.joints);
+// The foot contacts the simulation reports, as a robot's contact sensors would.
+FootContacts footContacts(const HexapodSimulation& sim) {
+  const SimulationTruth& t = sim.truth();
+  FootContacts contacts;
+  contacts.in_contact = t.foot_contact;
+  contacts.point = t.contact_point;
+  contacts.sliding_velocity = t.contact_slip_velocity;
+  return contacts;
+}
 
-  // Planner and the map it reads.
-  std::unique_ptr<FootholdPlanner> planner =
-      makePlanner(setup.planner, result.seed ^ 0x5851f42d4c957f2dULL);
-  std::optional<SensorMapping> mapping;
-  const HeightGrid* map = &setup.terrain;
-  const Grid<double>* certainty = nullptr;
-  const Grid<std::uint8_t>* inferred = nullptr;
-  if (setup.map_source == MapSource::kSensor) {
-    mapping.emplace(setup, result.start.head<2>(), result.seed ^ 0xda942042e4dd58b5ULL);
-    map = &mapping->height();
-    certainty = &mapping->certainty();
-    inferred = &mapping->inferred();
-  }
-  PlannerFootholdProvider planner_provider(model, *planner, *map, certainty, inferred);
-  std::optional<MappedProvider> mapped;
-  FootholdProvider* provider = &planner_provider;
-  if (mapping) provider = &mapped.emplace(planner_provider, *mapping);
-  result.planner = std::string(planner->name());
-  std::optional<RecordingProvider> recording_provider;
-  if (setup.record_scene) {
-    WalkRecording& rec = result.recording.emplace();
-    rec.frame_rate = setup.recording_rate;
-    rec.planner = result.planner;
-    rec.map_source = std::string(toString(setup.map_source));
-    rec.shapes = sim.bodyShapes();
-    rec.terrain = setup.terrain;
-    provider = &recording_provider.emplace(*provider, planner_provider, *map, sim, rec);
-  }
-
-  WalkingController controller(model, setup.gait, planBodySteps(setup.path, setup.gait), *provider);
-  controller.start(sim.sensors(), standing.trunk_height);
-  if (mapping) {
-    // The approach at the gait's swing speed: a frame every few millimetres.
-    const double speed = 2.0 * setup.gait.step_length / setup.gait.cycle_time;
-    mapping->approach(sim.truth().trunk_pose, setup.approach_scan, speed / setup.sensor.frame_rate);
-    mapping->update(sim.time(), sim.truth().trunk_pose);
-  }
-
-  // Every leg starts in a stance on its start foothold, without a search.
-  StanceRecorder stances(standing.footholds);
-  auto footContacts = [&sim]() {
-    const SimulationTruth& t = sim.truth();
-    FootContacts contacts;
-    contacts.in_contact = t.foot_contact;
-    contacts.point = t.contact_point;
-    contacts.sliding_velocity = t.contact_slip_velocity;
-    return contacts;
-  };
-  // The robot stands on the ground its feet touch: the map learns it.
-  auto fuseContacts = [&](const FootContacts& contacts, std::uint8_t legs) {
-    if (!mapping) return;
-    for (int l = 0; l < kLegCount; ++l) {
-      const auto ls = static_cast<std::size_t>(l);
-      if (((legs >> l) & 1U) != 0 && contacts.in_contact[ls])
-        mapping->footContact(contacts.point[ls]);
+// Samples the walk at its rates: the trajectory, the recording's frames and
+// the distance travelled (the trunk's path length sampled every
+// kDistancePeriod: finer sampling would add the gait's sway and vibration).
+class WalkSampler {
+ public:
+  WalkSampler(const WalkSetup& setup, const HexapodSimulation& sim, WalkResult& result,
+              double duration_bound)
+      : setup_(setup),
+        sim_(sim),
+        result_(result),
+        trajectory_every_(stepsPerSample(setup.trajectory_rate)),
+        record_every_(stepsPerSample(setup.recording_rate)),
+        distance_every_(std::max<std::uint64_t>(
+            1, static_cast<std::uint64_t>(std::llround(kDistancePeriod / setup.sim.time_step)))),
+        start_xy_(sim.truth().trunk_pose.translation().head<2>()),
+        last_xy_(start_xy_) {
+    if (result_.recording) {
+      result_.recording->frames.reserve(
+          static_cast<std::size_t>(duration_bound * setup.recording_rate) / 2 + 16);
     }
-  };
-  fuseContacts(footContacts(), 0x3f);
+    recordFrame();
+    if (setup.record_trajectory) {
+      result_.trajectory.reserve(
+          static_cast<std::size_t>(duration_bound * setup.trajectory_rate) / 2 + 16);
+    }
+    sampleTrajectory();
+  }
 
-  const double dt = setup.sim.time_step;
-  const auto sample_every = std::max<std::uint64_t>(
-      1, static_cast<std::uint64_t>(std::llround(1.0 / (setup.trajectory_rate * dt))));
-  const Eigen::Vector2d start_xy = sim.truth().trunk_pose.translation().head<2>();
-  Eigen::Vector2d last_xy = start_xy;
-  // The distance travelled is the trunk's path length sampled every
-  // kDistancePeriod: finer sampling would add the gait's sway and vibration.
-  const auto distance_every =
-      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(kDistancePeriod / dt)));
-  auto addDistance = [&]() {
-    const Eigen::Vector2d xy = sim.truth().trunk_pose.translation().head<2>();
-    result.distance += (xy - last_xy).norm();
-    last_xy = xy;
-  };
-  auto sample = [&]() {
-    const SimulationTruth& t = sim.truth();
-    if (!setup.record_trajectory) return;
+  /// After each physics step: whatever is due.
+  void afterStep() {
+    if (sim_.steps() % trajectory_every_ == 0) sampleTrajectory();
+    if (sim_.steps() % record_every_ == 0) recordFrame();
+    if (sim_.steps() % distance_every_ == 0) addDistance();
+  }
+
+  /// At the end: the last state, unless it was just sampled.
+  void finish() {
+    if (sim_.steps() % trajectory_every_ != 0) sampleTrajectory();
+    if (sim_.steps() % record_every_ != 0) recordFrame();
+  }
+
+  /// The last piece of the path (after the recording's certainty is taken).
+  void finishDistance() {
+    if (sim_.steps() % distance_every_ != 0) addDistance();
+  }
+
+  [[nodiscard]] const Eigen::Vector2d& startXY() const noexcept { return start_xy_; }
+
+ private:
+  // Physics steps between two samples at `rate` [Hz] (1 when the rate is
+  // unused and unset: the recording's rate without a recording).
+  [[nodiscard]] std::uint64_t stepsPerSample(double rate) const {
+    if (!(rate > 0.0)) return 1;
+    return std::max<std::uint64_t>(
+        1, static_cast<std::uint64_t>(std::llround(1.0 / (rate * setup_.sim.time_step))));
+  }
+
+  void addDistance() {
+    const Eigen::Vector2d xy = sim_.truth().trunk_pose.translation().head<2>();
+    result_.distance += (xy - last_xy_).norm();
+    last_xy_ = xy;
+  }
+
+  void sampleTrajectory() {
+    if (!setup_.record_trajectory) return;
+    const SimulationTruth& t = sim_.truth();
     TrajectorySample s;
     s.time = t.time;
     s.position = t.trunk_pose.translation();
@@ -437,116 +357,237 @@ WalkResult runWalk(const WalkSetup& setup) {
     s.yaw = t.yaw;
     s.feet = t.foot_centre;
     s.contact = t.foot_contact;
-    result.trajectory.push_back(s);
-  };
-  const auto record_every = std::max<std::uint64_t>(
-      1, static_cast<std::uint64_t>(std::llround(1.0 / (setup.recording_rate * dt))));
-  auto recordFrame = [&]() {
-    if (!result.recording) return;
-    const SimulationTruth& t = sim.truth();
-    RecordedFrame& f = result.recording->frames.emplace_back();
+    result_.trajectory.push_back(s);
+  }
+
+  void recordFrame() {
+    if (!result_.recording) return;
+    const SimulationTruth& t = sim_.truth();
+    RecordedFrame& f = result_.recording->frames.emplace_back();
     f.time = t.time;
-    sim.bodyPoses(f.bodies);
+    sim_.bodyPoses(f.bodies);
     f.contact = t.foot_contact;
     f.contact_point = t.contact_point;
-    if (setup.on_recording_frame) setup.on_recording_frame(*result.recording);
-  };
-  if (result.recording) {
-    result.recording->frames.reserve(
-        static_cast<std::size_t>(controller.durationBound() * setup.recording_rate) / 2 + 16);
+    if (setup_.on_recording_frame) setup_.on_recording_frame(*result_.recording);
   }
-  recordFrame();
-  if (setup.record_trajectory) {
-    result.trajectory.reserve(
-        static_cast<std::size_t>(controller.durationBound() * setup.trajectory_rate) / 2 + 16);
-  }
-  sample();
 
-  std::array<double, kLegCount> last_out_of_reach{};
-  last_out_of_reach.fill(kNaN);
-  const double time_limit = controller.durationBound();
-  while (true) {
-    if (controller.finished()) {
-      result.completed = true;
-      break;
+  const WalkSetup& setup_;
+  const HexapodSimulation& sim_;
+  WalkResult& result_;
+  std::uint64_t trajectory_every_, record_every_, distance_every_;
+  Eigen::Vector2d start_xy_, last_xy_;
+};
+
+// One walk from its start posture to its end: the simulation, the planner
+// and the map it reads, the controller, the stance recorder and the sampler,
+// wired as a robot program would wire them, stepped by runWalk.
+class ActiveWalk {
+ public:
+  ActiveWalk(const WalkSetup& setup, WalkResult& result)
+      : setup_(setup),
+        result_(result),
+        sim_(setup.model, setup.terrain, setup.sim, result.seed),
+        standing_(standUp()),
+        planner_(makePlanner(setup.planner, result.seed ^ 0x5851f42d4c957f2dULL)) {
+    sim_.place(standing_.trunk_pose, standing_.joints);
+    connectPlanner();
+    controller_.emplace(setup.model, setup.gait, planBodySteps(setup.path, setup.gait), *provider_);
+    controller_->start(sim_.sensors(), standing_.trunk_height);
+    time_limit_ = controller_->durationBound();
+    if (mapping_) {
+      // The approach at the gait's swing speed: a frame every few millimetres.
+      const double speed = 2.0 * setup.gait.step_length / setup.gait.cycle_time;
+      mapping_->approach(sim_.truth().trunk_pose, setup.approach_scan,
+                         speed / setup.sensor.frame_rate);
+      mapping_->update(sim_.time(), sim_.truth().trunk_pose);
     }
-    if (sim.time() > time_limit) {
-      result.timed_out = true;
-      break;
+    // Every leg starts in a stance on its start foothold, without a search.
+    stances_.emplace(standing_.footholds);
+    fuseContacts(footContacts(sim_), 0x3f);
+    sampler_.emplace(setup, sim_, result, time_limit_);
+    last_out_of_reach_.fill(kNaN);
+  }
+
+  /// False once the walk has ended: finished, out of time, stopped or fallen.
+  [[nodiscard]] bool goesOn() {
+    if (ended_) return false;
+    if (controller_->finished()) {
+      result_.completed = true;
+    } else if (sim_.time() > time_limit_) {
+      result_.timed_out = true;
+    } else if (setup_.stop != nullptr && setup_.stop->load(std::memory_order_relaxed)) {
+      result_.stopped = true;
+    } else {
+      return true;
     }
-    if (setup.stop != nullptr && setup.stop->load(std::memory_order_relaxed)) {
-      result.stopped = true;
-      break;
-    }
-    const RobotCommand& command = controller.update(sim.sensors());
-    const FootContacts contacts = footContacts();
-    const std::size_t closed_before = stances.stances().size();
-    stances.handleEvents(controller.events(), contacts, dt);
-    if (result.recording) {
-      for (std::size_t k = closed_before; k < stances.stances().size(); ++k) {
-        const StanceRecord& record = stances.stances()[k];
-        result.recording->stances.push_back(RecordedStance{record.leg, record.start_time,
-                                                           record.end_time, record.first_contact,
-                                                           record.last_contact, record.slip});
-      }
-    }
-    std::uint8_t touched_down = 0;
-    for (const GaitEvent& event : controller.events()) {
-      if (event.kind == GaitEvent::Kind::kTouchDown && event.ground_contact) {
-        touched_down |= static_cast<std::uint8_t>(1U << event.leg);
-      }
-    }
-    fuseContacts(contacts, touched_down);
-    if (const std::uint8_t clamped = controller.clampedStanceLegs(); clamped != 0) {
+    return false;
+  }
+
+  /// One control cycle and one physics step.
+  void step() {
+    const RobotCommand& command = controller_->update(sim_.sensors());
+    const FootContacts contacts = footContacts(sim_);
+    const std::size_t closed_before = stances_->stances().size();
+    stances_->handleEvents(controller_->events(), contacts, setup_.sim.time_step);
+    recordClosedStances(closed_before);
+    fuseContacts(contacts, touchedDownLegs());
+    if (const std::uint8_t clamped = controller_->clampedStanceLegs(); clamped != 0) {
       for (int l = 0; l < kLegCount; ++l) {
-        if ((clamped >> l) & 1U) last_out_of_reach[static_cast<std::size_t>(l)] = sim.time();
+        if ((clamped >> l) & 1U) last_out_of_reach_[static_cast<std::size_t>(l)] = sim_.time();
       }
     }
-    sim.step(command);
-    stances.observe(footContacts(), dt);
-    const SimulationTruth& t = sim.truth();
-    result.max_orientation_error =
-        std::max(result.max_orientation_error, std::hypot(t.roll, t.pitch));
-    if (sim.steps() % sample_every == 0) sample();
-    if (sim.steps() % record_every == 0) recordFrame();
-    if (sim.steps() % distance_every == 0) addDistance();
-    if (mapping) mapping->update(sim.time(), t.trunk_pose);
-    if (sim.status() != SimulationStatus::kRunning) {
-      result.status = sim.status();
-      if (isFall(sim.status())) {
-        result.fell = true;
-        result.fall_time = sim.time();
-        result.fall_cause =
-            classifyFall(fallEvidence(sim, controller, setup.terrain, last_out_of_reach));
-      }
-      break;
-    }
+    sim_.step(command);
+    stances_->observe(footContacts(sim_), setup_.sim.time_step);
+    const SimulationTruth& t = sim_.truth();
+    result_.max_orientation_error =
+        std::max(result_.max_orientation_error, std::hypot(t.roll, t.pitch));
+    sampler_->afterStep();
+    if (mapping_) mapping_->update(sim_.time(), t.trunk_pose);
+    if (sim_.status() != SimulationStatus::kRunning) endOnStatus();
   }
-  if (sim.steps() % sample_every != 0) sample();
-  if (sim.steps() % record_every != 0) recordFrame();
-  if (result.recording && mapping) {
-    mapping->refresh();
-    result.recording->certainty = mapping->certainty();
-  }
-  if (sim.steps() % distance_every != 0) addDistance();
 
-  const SimulationTruth& end = sim.truth();
-  result.sim_time = sim.time();
-  result.displacement = (end.trunk_pose.translation().head<2>() - start_xy).norm();
-  result.final_heading = end.yaw;
-  result.commanded_heading = controller.finalCommandedHeading();
-  result.heading_error = wrapAngle(result.final_heading - result.commanded_heading);
-  result.steps_not_achievable = controller.stepsNotAchievable();
-  result.unreachable_targets = controller.unreachableTargets();
-  result.clamped_swing_targets = controller.clampedSwingTargets();
-  result.stances = stances.takeStances();
-  for (const StanceRecord& r : result.stances) {
-    if (std::isfinite(r.slip)) {
-      result.total_slip += r.slip;
-      ++result.slip_samples;
+  /// The walk's summary into the result.
+  void finish() {
+    sampler_->finish();
+    if (result_.recording && mapping_) {
+      mapping_->refresh();
+      result_.recording->certainty = mapping_->certainty();
+    }
+    sampler_->finishDistance();
+    const SimulationTruth& end = sim_.truth();
+    result_.sim_time = sim_.time();
+    result_.displacement = (end.trunk_pose.translation().head<2>() - sampler_->startXY()).norm();
+    result_.final_heading = end.yaw;
+    result_.commanded_heading = controller_->finalCommandedHeading();
+    result_.heading_error = wrapAngle(result_.final_heading - result_.commanded_heading);
+    result_.steps_not_achievable = controller_->stepsNotAchievable();
+    result_.unreachable_targets = controller_->unreachableTargets();
+    result_.clamped_swing_targets = controller_->clampedSwingTargets();
+    result_.stances = stances_->takeStances();
+    for (const StanceRecord& r : result_.stances) {
+      if (std::isfinite(r.slip)) {
+        result_.total_slip += r.slip;
+        ++result_.slip_samples;
+      }
+    }
+    result_.mean_slip = result_.slip_samples > 0 ? result_.total_slip / result_.slip_samples : kNaN;
+  }
+
+ private:
+  // The start posture: six footholds chosen by the run's planner (its own
+  // instance, so that the walk's random draws do not depend on it).
+  StandingPose standUp() {
+    result_.start = setup_.start.value_or(defaultStart(setup_.terrain, setup_.model, setup_.sim));
+    std::unique_ptr<FootholdPlanner> start_planner =
+        makePlanner(setup_.planner, result_.seed ^ 0x2545f4914f6cdd1dULL);
+    PlannerFootholdProvider start_provider(setup_.model, *start_planner, setup_.terrain);
+    StandingPose standing =
+        chooseStandingPose(setup_.model, setup_.gait, start_provider, result_.start.head<2>(),
+                           result_.start.z(), setup_.start_area);
+    result_.stood = Eigen::Vector3d(standing.trunk_pose.translation().x(),
+                                    standing.trunk_pose.translation().y(), result_.start.z());
+    result_.start_trunk_height = standing.trunk_height;
+    return standing;
+  }
+
+  // The planner reads the true terrain or the sensor's map; the provider
+  // chain refreshes that map and records the searches when asked to.
+  void connectPlanner() {
+    const HeightGrid* map = &setup_.terrain;
+    const Grid<double>* certainty = nullptr;
+    const Grid<std::uint8_t>* inferred = nullptr;
+    if (setup_.map_source == MapSource::kSensor) {
+      mapping_.emplace(setup_, result_.start.head<2>(), result_.seed ^ 0xda942042e4dd58b5ULL);
+      map = &mapping_->height();
+      certainty = &mapping_->certainty();
+      inferred = &mapping_->inferred();
+    }
+    planner_provider_.emplace(setup_.model, *planner_, *map, certainty, inferred);
+    provider_ = &*planner_provider_;
+    if (mapping_) provider_ = &mapped_.emplace(*planner_provider_, *mapping_);
+    result_.planner = std::string(planner_->name());
+    if (setup_.record_scene) {
+      WalkRecording& rec = result_.recording.emplace();
+      rec.frame_rate = setup_.recording_rate;
+      rec.planner = result_.planner;
+      rec.map_source = std::string(toString(setup_.map_source));
+      rec.shapes = sim_.bodyShapes();
+      rec.terrain = setup_.terrain;
+      provider_ = &recording_provider_.emplace(*provider_, *planner_provider_, *map, sim_, rec);
     }
   }
-  result.mean_slip = result.slip_samples > 0 ? result.total_slip / result.slip_samples : kNaN;
+
+  // The robot stands on the ground its feet touch: the map learns it.
+  void fuseContacts(const FootContacts& contacts, std::uint8_t legs) {
+    if (!mapping_) return;
+    for (int l = 0; l < kLegCount; ++l) {
+      const auto ls = static_cast<std::size_t>(l);
+      if (((legs >> l) & 1U) != 0 && contacts.in_contact[ls])
+        mapping_->footContact(contacts.point[ls]);
+    }
+  }
+
+  [[nodiscard]] std::uint8_t touchedDownLegs() const {
+    std::uint8_t legs = 0;
+    for (const GaitEvent& event : controller_->events()) {
+      if (event.kind == GaitEvent::Kind::kTouchDown && event.ground_contact) {
+        legs |= static_cast<std::uint8_t>(1U << event.leg);
+      }
+    }
+    return legs;
+  }
+
+  void recordClosedStances(std::size_t closed_before) {
+    if (!result_.recording) return;
+    for (std::size_t k = closed_before; k < stances_->stances().size(); ++k) {
+      const StanceRecord& record = stances_->stances()[k];
+      result_.recording->stances.push_back(RecordedStance{record.leg, record.start_time,
+                                                          record.end_time, record.first_contact,
+                                                          record.last_contact, record.slip});
+    }
+  }
+
+  void endOnStatus() {
+    ended_ = true;
+    result_.status = sim_.status();
+    if (isFall(sim_.status())) {
+      result_.fell = true;
+      result_.fall_time = sim_.time();
+      result_.fall_cause =
+          classifyFall(fallEvidence(sim_, *controller_, setup_.terrain, last_out_of_reach_));
+    }
+  }
+
+  const WalkSetup& setup_;
+  WalkResult& result_;
+  HexapodSimulation sim_;
+  StandingPose standing_;
+  std::unique_ptr<FootholdPlanner> planner_;
+  std::optional<SensorMapping> mapping_;
+  std::optional<PlannerFootholdProvider> planner_provider_;
+  std::optional<MappedProvider> mapped_;
+  std::optional<RecordingProvider> recording_provider_;
+  FootholdProvider* provider_ = nullptr;
+  std::optional<WalkingController> controller_;
+  std::optional<StanceRecorder> stances_;
+  std::optional<WalkSampler> sampler_;
+  std::array<double, kLegCount> last_out_of_reach_{};
+  double time_limit_ = 0.0;  // the controller's duration bound [s]
+  bool ended_ = false;
+};
+
+}  // namespace
+
+WalkResult runWalk(const WalkSetup& setup) {
+  validateSetup(setup);
+  const auto wall_start = std::chrono::steady_clock::now();
+  WalkResult result;
+  result.seeded = setup.seed.has_value();
+  result.seed = setup.seed.value_or(drawSeed());
+  ActiveWalk walk(setup, result);
+  while (walk.goesOn())
+    walk.step();
+  walk.finish();
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -1,5 +1,5 @@
 foothold_add_module(learning
-  SOURCES cross_validation.cpp csv_table.cpp decision_surface.cpp decision_surface_json.cpp
+  SOURCES cross_validation.cpp decision_surface.cpp decision_surface_json.cpp
           discretiser.cpp hyperparameter_search.cpp polynomial_basis.cpp prediction_quality.cpp
           sample_set.cpp slip_model.cpp slip_model_json.cpp slip_model_search.cpp terrain_input.cpp
   DEPENDS foothold::features Eigen3::Eigen

@@ -5,8 +5,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/learning/csv_table.hpp"
 
 namespace foothold {
 namespace {

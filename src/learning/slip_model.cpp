@@ -10,8 +10,8 @@
 #include <stdexcept>
 
 #include "foothold/core/atomic_file.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/learning/csv_table.hpp"
 
 namespace foothold {
 namespace {

@@ -1,6 +1,6 @@
 foothold_add_module(selection
   SOURCES baseline_planners.cpp exclusion_reason.cpp foothold_planner.cpp foothold_selector.cpp
-          score_table.cpp slip_model_selector.cpp window_search.cpp
+          planner_spec.cpp score_table.cpp slip_model_selector.cpp window_search.cpp
   DEPENDS foothold::learning foothold::features)
 # The selector's per-cell pass is compiled for several instruction sets
 # (foothold_selector.cpp); -ffp-contract=off (no FMA) keeps Q = P + k·K4

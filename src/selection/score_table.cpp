@@ -3,8 +3,8 @@
 #include <ostream>
 
 #include "foothold/core/atomic_file.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/learning/csv_table.hpp"
 
 namespace foothold {
 

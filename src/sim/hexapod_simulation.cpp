@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/robot/trunk_pose.hpp"
 #include "foothold/sim/ode_runtime.hpp"
 #include "ode_runtime_internal.hpp"
 #include "ode_terrain.hpp"

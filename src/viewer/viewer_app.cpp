@@ -129,35 +129,213 @@ RgbImage readWindow(int width, int height) {
   return image;
 }
 
+// What the user controls: the view, the layers and the playback.
+struct Playback {
+  SceneLayers layers;
+  OrbitCamera camera;
+  bool follow = true;  // the camera follows the trunk
+  bool playing = true;
+  bool follow_live = false;  // keep the time at the newest frame of a live walk
+  double speed = 1.0;
+  double time = 0.0;
+  double last_x = 0.0, last_y = 0.0;  // the cursor at the previous frame
+};
+
+// Live: waits for the walk's first frame (the terrain comes with it).
+void waitForLiveStart(GLFWwindow* window, Source& source) {
+  while (source.live != nullptr && !source.live->started() && !glfwWindowShouldClose(window)) {
+    if (source.live->finished()) throw std::runtime_error("viewer: " + source.live->message());
+    glfwPollEvents();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (source.live != nullptr) source.live->update(source.recording);
+}
+
+// Mouse: orbit (left drag), pan (right drag or shift + left), zoom (wheel).
+void handleMouse(GLFWwindow* window, Playback& p, int fb_h) {
+  double x = 0.0, y = 0.0;
+  glfwGetCursorPos(window, &x, &y);
+  if (!ImGui::GetIO().WantCaptureMouse) {
+    const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    const bool right = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
+    if (right || (left && shift)) {
+      p.camera.pan(x - p.last_x, y - p.last_y, fb_h);
+      if (x != p.last_x || y != p.last_y) p.follow = false;  // a pan leaves the robot
+    } else if (left) {
+      p.camera.orbit(x - p.last_x, y - p.last_y);
+    }
+    if (g_scroll != 0.0) p.camera.zoom(g_scroll);
+  }
+  g_scroll = 0.0;
+  p.last_x = x;
+  p.last_y = y;
+}
+
+// Keys: space plays and pauses, the arrows step a frame, F follows the robot.
+void handleKeys(Playback& p, double frame_period) {
+  if (ImGui::GetIO().WantCaptureKeyboard) return;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) p.playing = !p.playing;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) {
+    p.playing = false;
+    p.follow_live = false;
+    p.time += frame_period;
+  }
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) {
+    p.playing = false;
+    p.follow_live = false;
+    p.time -= frame_period;
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_F)) p.follow = !p.follow;
+}
+
+void advanceTime(Playback& p, const Source& source, double wall_dt, double t_begin, double t_end) {
+  if (p.follow_live) {
+    p.time = t_end;
+  } else if (p.playing) {
+    p.time += wall_dt * p.speed;
+    if (p.time >= t_end && (source.live == nullptr || source.live->finished())) p.playing = false;
+  }
+  p.time = std::clamp(p.time, t_begin, t_end);
+}
+
+// The panel's first lines: the time, play and step buttons, speed and time sliders.
+void transportPanel(Playback& p, const Source& source, double t_begin, double t_end,
+                    double frame_period) {
+  ImGui::Text("t = %.3f s of %.3f s", p.time, t_end);
+  if (source.live != nullptr) {
+    ImGui::TextUnformatted(source.live->finished() ? source.live->message().c_str()
+                                                   : "live: the walk is running");
+    ImGui::Checkbox("follow the simulation", &p.follow_live);
+  }
+  if (ImGui::Button(p.playing ? "pause" : "play")) {
+    p.playing = !p.playing;
+    if (p.playing && p.time >= t_end) p.time = t_begin;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("<")) {
+    p.playing = p.follow_live = false;
+    p.time = std::max(t_begin, p.time - frame_period);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(">")) {
+    p.playing = p.follow_live = false;
+    p.time = std::min(t_end, p.time + frame_period);
+  }
+  ImGui::SameLine();
+  float speed_f = static_cast<float>(p.speed);
+  ImGui::SetNextItemWidth(140);
+  if (ImGui::SliderFloat("speed", &speed_f, 0.05f, 8.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) {
+    p.speed = speed_f;
+  }
+  float time_f = static_cast<float>(p.time);
+  ImGui::SetNextItemWidth(kPanelWidth - 70);
+  if (ImGui::SliderFloat("time", &time_f, static_cast<float>(t_begin), static_cast<float>(t_end),
+                         "%.2f s")) {
+    p.time = time_f;
+    p.follow_live = false;
+  }
+  ImGui::Checkbox("follow the robot (F)", &p.follow);
+}
+
+void layersPanel(SceneLayers& layers, const SceneRenderer& renderer) {
+  if (!ImGui::CollapsingHeader("layers", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const std::string current(toString(layers.colour));
+  if (ImGui::BeginCombo("colour", current.c_str())) {
+    for (ColourLayer layer : kColourLayers) {
+      if (!renderer.hasLayer(layer)) continue;
+      const std::string name(toString(layer));
+      if (ImGui::Selectable(name.c_str(), layer == layers.colour)) layers.colour = layer;
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::Checkbox("robot", &layers.robot);
+  ImGui::SameLine();
+  ImGui::Checkbox("Q windows", &layers.q_windows);
+  ImGui::Checkbox("contacts", &layers.contacts);
+  ImGui::SameLine();
+  ImGui::Checkbox("slip arrows", &layers.slip_arrows);
+  ImGui::SameLine();
+  ImGui::Checkbox("path", &layers.trunk_path);
+  float scale = static_cast<float>(layers.slip_arrow_scale);
+  if (ImGui::SliderFloat("arrow scale", &scale, 1.0f, 20.0f, "%.0fx"))
+    layers.slip_arrow_scale = scale;
+}
+
+void trunkPanel(const RecordedFrame& frame, const WalkRecording& rec) {
+  if (!ImGui::CollapsingHeader("trunk and legs", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const Eigen::Vector3d p = frame.bodies.trunk.translation();
+  const RollPitchYawDeg a = anglesOf(frame.bodies.trunk.linear());
+  ImGui::Text("x %.3f  y %.3f  z %.3f m", p.x(), p.y(), p.z());
+  ImGui::Text("roll %.1f  pitch %.1f  yaw %.1f deg", a.roll, a.pitch, a.yaw);
+  for (int l = 0; l < kLegCount; ++l) {
+    const std::string name(legName(l));
+    ImGui::Text("%s %s", name.c_str(),
+                frame.contact[static_cast<std::size_t>(l)] ? "stance" : "swing ");
+    if (l % 3 != 2) ImGui::SameLine();
+  }
+  ImGui::Text("planner %s, map %s", rec.planner.c_str(), rec.map_source.c_str());
+}
+
+void summaryPanel(const Source& source, double time) {
+  if (!ImGui::CollapsingHeader("summary", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  // Up to now, from the recording: the figures a live run has too.
+  int stances = 0, slips = 0;
+  double slip_sum = 0.0;
+  for (const RecordedStance& s : source.recording.stances) {
+    if (s.end_time > time) continue;
+    ++stances;
+    if (std::isfinite(s.slip)) {
+      slip_sum += s.slip;
+      ++slips;
+    }
+  }
+  ImGui::Text("until now: %d stances, mean slip %.4f", stances, slips > 0 ? slip_sum / slips : 0.0);
+  if (source.summary == nullptr) return;
+  for (const auto& [key, value] : *source.summary) {
+    if (std::find(std::begin(kSummaryKeys), std::end(kSummaryKeys), key) !=
+        std::end(kSummaryKeys)) {
+      ImGui::Text("%s: %s", key.c_str(), value.c_str());
+    }
+  }
+}
+
+void drawPanel(Playback& p, const Source& source, const SceneRenderer& renderer,
+               const RecordedFrame& frame, double t_begin, double t_end, double frame_period) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, 0), ImGuiCond_Always);
+  ImGui::Begin("foothold", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
+  transportPanel(p, source, t_begin, t_end, frame_period);
+  layersPanel(p.layers, renderer);
+  trunkPanel(frame, source.recording);
+  summaryPanel(source, p.time);
+  ImGui::TextDisabled("drag: orbit, right/shift-drag: pan, wheel: zoom\nspace: play, arrows: step");
+  ImGui::End();
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
 void runLoop(Source& source, const ViewerOptions& options) {
   const bool screenshot = options.screenshot.has_value();
   Window window(options.width, options.height, options.samples);
   glfwSwapInterval(screenshot ? 0 : 1);
   glfwSetScrollCallback(window.get(), onScroll);  // before ImGui, which chains it
   ImGuiSession imgui(window.get());
-
-  // Live: wait for the walk's first frame (the terrain comes with it).
-  while (source.live != nullptr && !source.live->started() &&
-         !glfwWindowShouldClose(window.get())) {
-    if (source.live->finished()) throw std::runtime_error("viewer: " + source.live->message());
-    glfwPollEvents();
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  if (source.live != nullptr) source.live->update(source.recording);
+  waitForLiveStart(window.get(), source);
   if (source.recording.frames.empty()) return;  // closed while waiting
 
   std::unique_ptr<SceneRenderer> renderer = std::make_unique<SceneRenderer>(source.recording);
-  SceneLayers layers = options.layers;
-  OrbitCamera camera;
-  bool follow = true;
-  bool playing = true;
-  bool follow_live = source.live != nullptr;  // keep the time at the newest frame
-  double speed = options.speed;
-  double time = options.start_time.value_or(source.recording.frames.front().time);
+  Playback p;
+  p.layers = options.layers;
+  p.follow_live = source.live != nullptr;
+  p.speed = options.speed;
+  p.time = options.start_time.value_or(source.recording.frames.front().time);
   int frames_drawn = 0;
   auto last = std::chrono::steady_clock::now();
-  double last_x = 0.0, last_y = 0.0;
-  glfwGetCursorPos(window.get(), &last_x, &last_y);
+  glfwGetCursorPos(window.get(), &p.last_x, &p.last_y);
 
   while (!glfwWindowShouldClose(window.get())) {
     glfwPollEvents();
@@ -168,160 +346,15 @@ void runLoop(Source& source, const ViewerOptions& options) {
     const auto now = std::chrono::steady_clock::now();
     const double wall_dt = std::chrono::duration<double>(now - last).count();
     last = now;
-
-    // Mouse: orbit (left drag), pan (right drag or shift + left), zoom (wheel).
-    ImGuiIO& io = ImGui::GetIO();
-    double x = 0.0, y = 0.0;
-    glfwGetCursorPos(window.get(), &x, &y);
     int fb_w = 0, fb_h = 0;
     glfwGetFramebufferSize(window.get(), &fb_w, &fb_h);
-    if (!io.WantCaptureMouse) {
-      const bool left = glfwGetMouseButton(window.get(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-      const bool right = glfwGetMouseButton(window.get(), GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
-      const bool shift = glfwGetKey(window.get(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
-      if (right || (left && shift)) {
-        camera.pan(x - last_x, y - last_y, fb_h);
-        if (x != last_x || y != last_y) follow = false;  // a pan leaves the robot
-      } else if (left) {
-        camera.orbit(x - last_x, y - last_y);
-      }
-      if (g_scroll != 0.0) camera.zoom(g_scroll);
-    }
-    g_scroll = 0.0;
-    last_x = x;
-    last_y = y;
-    if (!io.WantCaptureKeyboard) {
-      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) playing = !playing;
-      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) {
-        playing = false;
-        follow_live = false;
-        time += frame_period;
-      }
-      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) {
-        playing = false;
-        follow_live = false;
-        time -= frame_period;
-      }
-      if (ImGui::IsKeyPressed(GLFW_KEY_F)) follow = !follow;
-    }
-
-    if (follow_live) {
-      time = t_end;
-    } else if (playing) {
-      time += wall_dt * speed;
-      if (time >= t_end && (source.live == nullptr || source.live->finished())) playing = false;
-    }
-    time = std::clamp(time, t_begin, t_end);
-    const RecordedFrame frame = interpolateFrame(rec, time);
-    if (follow) followTrunk(camera, frame);
-
-    renderer->draw(rec, time, camera, layers, fb_w, fb_h);
-
-    // The panel.
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, 0), ImGuiCond_Always);
-    ImGui::Begin("foothold", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
-    ImGui::Text("t = %.3f s of %.3f s", time, t_end);
-    if (source.live != nullptr) {
-      ImGui::TextUnformatted(source.live->finished() ? source.live->message().c_str()
-                                                     : "live: the walk is running");
-      ImGui::Checkbox("follow the simulation", &follow_live);
-    }
-    if (ImGui::Button(playing ? "pause" : "play")) {
-      playing = !playing;
-      if (playing && time >= t_end) time = t_begin;
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("<")) {
-      playing = follow_live = false;
-      time = std::max(t_begin, time - frame_period);
-    }
-    ImGui::SameLine();
-    if (ImGui::Button(">")) {
-      playing = follow_live = false;
-      time = std::min(t_end, time + frame_period);
-    }
-    ImGui::SameLine();
-    float speed_f = static_cast<float>(speed);
-    ImGui::SetNextItemWidth(140);
-    if (ImGui::SliderFloat("speed", &speed_f, 0.05f, 8.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) {
-      speed = speed_f;
-    }
-    float time_f = static_cast<float>(time);
-    ImGui::SetNextItemWidth(kPanelWidth - 70);
-    if (ImGui::SliderFloat("time", &time_f, static_cast<float>(t_begin), static_cast<float>(t_end),
-                           "%.2f s")) {
-      time = time_f;
-      follow_live = false;
-    }
-    ImGui::Checkbox("follow the robot (F)", &follow);
-    if (ImGui::CollapsingHeader("layers", ImGuiTreeNodeFlags_DefaultOpen)) {
-      const std::string current(toString(layers.colour));
-      if (ImGui::BeginCombo("colour", current.c_str())) {
-        for (ColourLayer layer : kColourLayers) {
-          if (!renderer->hasLayer(layer)) continue;
-          const std::string name(toString(layer));
-          if (ImGui::Selectable(name.c_str(), layer == layers.colour)) layers.colour = layer;
-        }
-        ImGui::EndCombo();
-      }
-      ImGui::Checkbox("robot", &layers.robot);
-      ImGui::SameLine();
-      ImGui::Checkbox("Q windows", &layers.q_windows);
-      ImGui::Checkbox("contacts", &layers.contacts);
-      ImGui::SameLine();
-      ImGui::Checkbox("slip arrows", &layers.slip_arrows);
-      ImGui::SameLine();
-      ImGui::Checkbox("path", &layers.trunk_path);
-      float scale = static_cast<float>(layers.slip_arrow_scale);
-      if (ImGui::SliderFloat("arrow scale", &scale, 1.0f, 20.0f, "%.0fx"))
-        layers.slip_arrow_scale = scale;
-    }
-    if (ImGui::CollapsingHeader("trunk and legs", ImGuiTreeNodeFlags_DefaultOpen)) {
-      const Eigen::Vector3d p = frame.bodies.trunk.translation();
-      const RollPitchYawDeg a = anglesOf(frame.bodies.trunk.linear());
-      ImGui::Text("x %.3f  y %.3f  z %.3f m", p.x(), p.y(), p.z());
-      ImGui::Text("roll %.1f  pitch %.1f  yaw %.1f deg", a.roll, a.pitch, a.yaw);
-      for (int l = 0; l < kLegCount; ++l) {
-        const std::string name(legName(l));
-        ImGui::Text("%s %s", name.c_str(),
-                    frame.contact[static_cast<std::size_t>(l)] ? "stance" : "swing ");
-        if (l % 3 != 2) ImGui::SameLine();
-      }
-      ImGui::Text("planner %s, map %s", rec.planner.c_str(), rec.map_source.c_str());
-    }
-    if (ImGui::CollapsingHeader("summary", ImGuiTreeNodeFlags_DefaultOpen)) {
-      // Up to now, from the recording: the figures a live run has too.
-      int stances = 0, slips = 0;
-      double slip_sum = 0.0;
-      for (const RecordedStance& s : rec.stances) {
-        if (s.end_time > time) continue;
-        ++stances;
-        if (std::isfinite(s.slip)) {
-          slip_sum += s.slip;
-          ++slips;
-        }
-      }
-      ImGui::Text("until now: %d stances, mean slip %.4f", stances,
-                  slips > 0 ? slip_sum / slips : 0.0);
-      if (source.summary != nullptr) {
-        for (const auto& [key, value] : *source.summary) {
-          if (std::find(std::begin(kSummaryKeys), std::end(kSummaryKeys), key) !=
-              std::end(kSummaryKeys)) {
-            ImGui::Text("%s: %s", key.c_str(), value.c_str());
-          }
-        }
-      }
-    }
-    ImGui::TextDisabled(
-        "drag: orbit, right/shift-drag: pan, wheel: zoom\nspace: play, arrows: step");
-    ImGui::End();
-    ImGui::Render();
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-
+    handleMouse(window.get(), p, fb_h);
+    handleKeys(p, frame_period);
+    advanceTime(p, source, wall_dt, t_begin, t_end);
+    const RecordedFrame frame = interpolateFrame(rec, p.time);
+    if (p.follow) followTrunk(p.camera, frame);
+    renderer->draw(rec, p.time, p.camera, p.layers, fb_w, fb_h);
+    drawPanel(p, source, *renderer, frame, t_begin, t_end, frame_period);
     ++frames_drawn;
     if (screenshot && frames_drawn >= options.after_frames) {
       savePng(readWindow(fb_w, fb_h), *options.screenshot);

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "foothold/control/planner_foothold_provider.hpp"
-#include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/robot/trunk_pose.hpp"
 #include "foothold/selection/baseline_planners.hpp"
 
 namespace foothold {

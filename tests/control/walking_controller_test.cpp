@@ -18,8 +18,8 @@
 #include "foothold/control/foothold_provider.hpp"
 #include "foothold/control/kinematic_robot.hpp"
 #include "foothold/control/standing_pose.hpp"
-#include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/robot/trunk_pose.hpp"
 
 namespace foothold {
 namespace {

@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "experiments_test_support.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/collection_protocol.hpp"
 #include "foothold/experiments/sample_collector.hpp"
 #include "foothold/features/terrain_descriptors.hpp"
-#include "foothold/learning/csv_table.hpp"
 
 namespace foothold {
 namespace {

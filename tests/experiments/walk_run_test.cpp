@@ -15,8 +15,8 @@
 #include <sstream>
 #include <string>
 
-#include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/robot/trunk_pose.hpp"
 #include "foothold/sim/simulation_yaml.hpp"
 #include "foothold/terrain/rough_terrain.hpp"
 #include "foothold/terrain/terrain_family.hpp"

@@ -14,7 +14,7 @@ set(fuzz_targets fuzz_map_csv fuzz_map_png fuzz_config_yaml fuzz_samples_csv fuz
 set(fuzz_extra_sources_fuzz_config_yaml
     ${PROJECT_SOURCE_DIR}/src/sim/simulation_yaml.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/simulation_params.cpp)
-set(fuzz_extra_sources_fuzz_recording ${PROJECT_SOURCE_DIR}/src/experiments/walk_recording.cpp)
+set(fuzz_extra_sources_fuzz_recording ${PROJECT_SOURCE_DIR}/src/recording/walk_recording.cpp)
 set(fuzz_extra_sources_fuzz_collection_files
     ${PROJECT_SOURCE_DIR}/src/experiments/sample_journal.cpp
     ${PROJECT_SOURCE_DIR}/src/experiments/sample_files.cpp)

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "foothold/experiments/walk_recording.hpp"
+#include "foothold/recording/walk_recording.hpp"
 #include "fuzz_support.hpp"
 
 namespace {

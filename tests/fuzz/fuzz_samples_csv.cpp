@@ -1,6 +1,6 @@
 // A slip-sample table: parsed as CSV, then read as samples of K1, K2 (the
 // paper's two-input surface) and of every K, as `foothold learn` reads it.
-#include "foothold/learning/csv_table.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/learning/sample_set.hpp"
 #include "fuzz_support.hpp"
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "foothold/core/csv_table.hpp"
 #include "foothold/learning/cross_validation.hpp"
-#include "foothold/learning/csv_table.hpp"
 #include "foothold/learning/decision_surface.hpp"
 #include "learning/synthetic_samples.hpp"
 #include "learning/test_support.hpp"

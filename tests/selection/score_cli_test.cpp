@@ -3,8 +3,8 @@
 
 #include <cmath>
 
+#include "foothold/core/csv_table.hpp"
 #include "foothold/grid/map_io.hpp"
-#include "foothold/learning/csv_table.hpp"
 #include "learning/synthetic_samples.hpp"
 #include "learning/test_support.hpp"
 #include "selection/selection_fixtures.hpp"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <set>
 
-#include "foothold/learning/csv_table.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/selection/foothold_selector.hpp"
 #include "learning/test_support.hpp"
 #include "selection/selection_fixtures.hpp"

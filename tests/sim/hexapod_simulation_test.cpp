@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "foothold/control/standing_pose.hpp"
-#include "foothold/control/trunk_pose.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/leg_kinematics.hpp"
+#include "foothold/robot/trunk_pose.hpp"
 #include "foothold/sim/ode_runtime.hpp"
 
 namespace foothold {

@@ -1,7 +1,7 @@
 // The viewer's recording: a round trip through the file format, what
 // runWalk records (and that it records nothing unless asked), and clear
 // errors for missing, truncated and corrupt files.
-#include "foothold/experiments/walk_recording.hpp"
+#include "foothold/recording/walk_recording.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

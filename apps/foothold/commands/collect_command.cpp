@@ -16,11 +16,11 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/progress_line.hpp"
 #include "foothold/experiments/sample_collection.hpp"
 #include "foothold/experiments/sample_journal.hpp"
-#include "foothold/learning/csv_table.hpp"
 #include "foothold/terrain/terrain_family.hpp"
 
 namespace foothold::cli {

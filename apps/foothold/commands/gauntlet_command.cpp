@@ -18,6 +18,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/control/gait_params.hpp"
+#include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/gauntlet.hpp"
 #include "foothold/experiments/progress_line.hpp"
@@ -83,11 +84,7 @@ void runGauntletCommand(const GauntletCommandOptions& o) {
       options.families.push_back(parseTerrainFamily(name));
   }
   const std::filesystem::path out = o.out;
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec || !std::filesystem::is_directory(out)) {
-    throw InputError("--out: cannot create directory '" + o.out + "'");
-  }
+  createDirectories(out, "--out");
   const bool interactive = ::isatty(::fileno(stderr)) != 0;
   for (const std::string& name : splitList(o.planners, "--planners")) {
     GauntletPlanner planner;

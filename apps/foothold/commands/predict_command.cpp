@@ -9,8 +9,8 @@
 #include <string>
 
 #include "commands.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/learning/csv_table.hpp"
 #include "foothold/learning/decision_surface.hpp"
 
 namespace foothold::cli {

@@ -11,6 +11,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/viewer/offscreen_render.hpp"
 #include "foothold/viewer/run_directory.hpp"
@@ -57,11 +58,7 @@ void runRenderCommand(const RenderOptions& o) {
   request.camera.yaw = o.yaw_deg * std::numbers::pi / 180.0;
   request.camera.pitch = o.pitch_deg * std::numbers::pi / 180.0;
   const std::filesystem::path dir(o.out);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    throw InputError("--out: cannot create directory '" + o.out + "'");
-  }
+  createDirectories(dir, "--out");
   const auto files = renderRun(run.recording, request, dir);
   std::cout << fmt::format("render: {} image{} of {} x {} px from {} ({} frames, {:.2f} s) -> {}\n",
                            files.size(), files.size() == 1 ? "" : "s", o.width, o.height, o.run_dir,

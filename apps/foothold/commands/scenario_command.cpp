@@ -12,6 +12,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/experiments/rocky_scenario.hpp"
@@ -36,11 +37,7 @@ struct ScenarioOptions {
 
 void runScenario(const ScenarioOptions& o) {
   const std::filesystem::path dir(o.out);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    throw InputError("--out: cannot create directory '" + o.out + "'");
-  }
+  createDirectories(dir, "--out");
   RockyScenarioParams params;
   params.seed = o.seed;
   params.terrain_seed = o.terrain_seed_option->count() > 0 ? o.terrain_seed : o.seed;
@@ -64,7 +61,7 @@ void runScenario(const ScenarioOptions& o) {
     const LearnedSurface learned =
         learnSurface(variant, loadSampleSet(samples, variant.inputs), LearningParams{});
     if (!learned.surface) throw InputError("learning " + variant.name + ": " + learned.error);
-    std::filesystem::create_directories(dir / "surfaces", ec);
+    createDirectories(dir / "surfaces");
     learned.surface->save(dir / "surfaces" / (variant.name + ".json"));
     surface = learned.surface;
     surface_name = variant.name;

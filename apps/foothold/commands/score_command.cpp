@@ -15,10 +15,8 @@
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/walk_run.hpp"
 #include "foothold/grid/map_io.hpp"
-#include "foothold/selection/baseline_planners.hpp"
-#include "foothold/selection/foothold_selector.hpp"
+#include "foothold/selection/planner_spec.hpp"
 #include "foothold/selection/score_table.hpp"
-#include "foothold/selection/slip_model_selector.hpp"
 
 namespace foothold::cli {
 namespace {
@@ -44,49 +42,36 @@ struct ScoreOptions {
   CLI::Option* q_max_option = nullptr;
 };
 
-std::unique_ptr<FootholdPlanner> makePlanner(const ScoreOptions& o) {
-  CertaintyParams certainty;
-  certainty.min_certainty = o.min_certainty;
-  const std::string kind = o.surface.empty() ? o.selector : "learned";
+// The planner the options name, with the window and certainty gate they set.
+PlannerSpec plannerSpec(const ScoreOptions& o) {
   if (!o.surface.empty() && !o.selector.empty() && o.selector != "learned") {
     throw InputError("--surface and --selector " + o.selector +
                      " exclude each other (a surface means the learned selector)");
   }
-  if (kind == "learned") {
-    // Without --surface: the shipped model.
-    const std::filesystem::path file =
-        o.surface.empty() ? defaultLearnedModelPath() : std::filesystem::path(o.surface);
-    SelectorParams params;
-    params.window = o.window;
-    params.k = o.k;
-    params.q_max = o.q_max;
-    params.certainty = certainty;
-    if (modelFileKind(file) == kSlipModelKind) {
-      return std::make_unique<SlipModelSelector>(
-          std::make_shared<const SlipModel>(loadSlipModel(file)), params);
-    }
-    return std::make_unique<FootholdSelector>(
-        std::make_shared<const DecisionSurface>(DecisionSurface::load(file)), params);
+  const std::string kind = o.surface.empty() ? o.selector : "learned";
+  if (kind.empty()) throw InputError("give --surface FILE or --selector nominal|random|heuristic");
+  if (kind != "nominal" && kind != "random" && kind != "heuristic" && kind != "learned") {
+    throw InputError("--selector: '" + kind +
+                     "' is not one of nominal, random, heuristic, learned");
   }
-  if (o.k_option->count() > 0 || o.q_max_option->count() > 0) {
+  if (kind != "learned" && (o.k_option->count() > 0 || o.q_max_option->count() > 0)) {
     throw InputError("--k and --q-max set a learned selector's Q; the " + kind +
                      " planner has none (give --surface, or --selector learned)");
   }
-  if (kind == "nominal") return std::make_unique<NominalPlanner>(o.window);
-  if (kind == "random") {
-    RandomPlannerParams params;
-    params.window = o.window;
-    params.certainty = certainty;
-    return std::make_unique<RandomPlanner>(params, o.seed);
-  }
-  if (kind == "heuristic") {
-    HeuristicParams params;
-    params.window = o.window;
-    params.certainty = certainty;
-    return std::make_unique<HeuristicPlanner>(params);
-  }
-  if (kind.empty()) throw InputError("give --surface FILE or --selector nominal|random|heuristic");
-  throw InputError("--selector: '" + kind + "' is not one of nominal, random, heuristic, learned");
+  // Without --surface, learned is the shipped model.
+  PlannerSpec spec = o.surface.empty() ? parsePlannerSpec(kind) : learnedPlannerSpec(o.surface);
+  CertaintyParams certainty;
+  certainty.min_certainty = o.min_certainty;
+  spec.nominal_window = o.window;
+  spec.random.window = o.window;
+  spec.random.certainty = certainty;
+  spec.heuristic.window = o.window;
+  spec.heuristic.certainty = certainty;
+  spec.selector.window = o.window;
+  spec.selector.k = o.k;
+  spec.selector.q_max = o.q_max;
+  spec.selector.certainty = certainty;
+  return spec;
 }
 
 void runScore(const ScoreOptions& o) {
@@ -95,7 +80,7 @@ void runScore(const ScoreOptions& o) {
   if (o.origin_option->count() > 0) load.origin = parseVector2(o.origin, "--origin");
   const Eigen::Vector2d nominal = parseVector2(o.nominal, "--nominal");
   const Eigen::Vector3d foot_direction = parseVector3(o.foot_dir, "--foot-dir");
-  const std::unique_ptr<FootholdPlanner> planner = makePlanner(o);
+  const std::unique_ptr<FootholdPlanner> planner = makePlanner(plannerSpec(o), o.seed);
 
   const HeightGrid map = loadHeightGrid(o.map, load);
   Grid<double> certainty;

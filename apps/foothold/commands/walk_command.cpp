@@ -18,6 +18,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/control/gait_params.hpp"
+#include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/walk_run.hpp"
 #include "foothold/grid/map_io.hpp"
@@ -122,11 +123,7 @@ void runWalkCommand(const WalkOptions& o) {
     setup.terrain = generateTerrain(request);
   }
   const std::filesystem::path dir(o.out);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    throw InputError("--out: cannot create directory '" + o.out + "'");
-  }
+  createDirectories(dir, "--out");
 
   setup.record_scene = true;  // DIR/recording.bin.gz for `foothold view` and `render`
   ViewerOptions viewer;

@@ -12,11 +12,11 @@
 #include <array>
 #include <functional>
 
-#include "foothold/control/robot_io.hpp"
 #include "foothold/control/stance_recorder.hpp"
 #include "foothold/control/walking_controller.hpp"
 #include "foothold/robot/hexapod_model.hpp"
 #include "foothold/robot/leg_kinematics.hpp"
+#include "foothold/robot/robot_io.hpp"
 
 namespace foothold {
 

@@ -45,9 +45,9 @@
 
 #include "foothold/control/foothold_provider.hpp"
 #include "foothold/control/gait_params.hpp"
-#include "foothold/control/robot_io.hpp"
 #include "foothold/control/walk_path.hpp"
 #include "foothold/robot/hexapod_model.hpp"
+#include "foothold/robot/robot_io.hpp"
 
 namespace foothold {
 

@@ -37,36 +37,22 @@
 #include "foothold/control/standing_pose.hpp"
 #include "foothold/control/walk_path.hpp"
 #include "foothold/experiments/fall_cause.hpp"
-#include "foothold/experiments/walk_recording.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
 #include "foothold/grid/grid.hpp"
 #include "foothold/learning/decision_surface.hpp"
 #include "foothold/learning/slip_model.hpp"
 #include "foothold/mapping/elevation_map.hpp"
 #include "foothold/mapping/structured_light_sensor.hpp"
+#include "foothold/recording/walk_recording.hpp"
 #include "foothold/robot/hexapod_model.hpp"
 #include "foothold/selection/baseline_planners.hpp"
 #include "foothold/selection/foothold_selector.hpp"
+#include "foothold/selection/planner_spec.hpp"
 #include "foothold/selection/slip_model_selector.hpp"
 #include "foothold/sim/hexapod_simulation.hpp"
 #include "foothold/sim/simulation_params.hpp"
 
 namespace foothold {
-
-/// Which planner chooses the footholds.
-struct PlannerSpec {
-  enum class Kind { kNominal, kRandom, kHeuristic, kLearned };
-  Kind kind = Kind::kNominal;
-  /// The decision surface of kLearned (the paper's selector), or
-  std::shared_ptr<const DecisionSurface> surface;
-  /// the descriptor model of kLearned (SlipModelSelector); one of the two is
-  /// required for it, and the model wins when both are set.
-  std::shared_ptr<const SlipModel> model;
-  SelectorParams selector;     ///< kLearned
-  RandomPlannerParams random;  ///< kRandom (its generator is seeded from the run seed)
-  HeuristicParams heuristic;   ///< kHeuristic
-  int nominal_window = 15;     ///< kNominal: cells per side of the labelled window
-};
 
 /// "nominal", "random", "heuristic", "learned" (the shipped default model,
 /// defaultLearnedModelPath()), or the path of a decision-surface or
@@ -75,8 +61,6 @@ struct PlannerSpec {
 /// The model `--planner learned` loads: $FOOTHOLD_MODEL when set, else
 /// models/learned.json of the source tree.
 [[nodiscard]] std::filesystem::path defaultLearnedModelPath();
-/// "nominal", "random", "heuristic", "learned".
-[[nodiscard]] std::string_view toString(PlannerSpec::Kind kind) noexcept;
 
 /// Where the planner's terrain comes from.
 enum class MapSource {

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "foothold/core/csv_table.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
-#include "foothold/learning/csv_table.hpp"
 #include "foothold/learning/terrain_input.hpp"
 
 namespace foothold {

@@ -30,9 +30,10 @@
 #include <optional>
 #include <string_view>
 
-#include "foothold/control/robot_io.hpp"
 #include "foothold/grid/grid.hpp"
+#include "foothold/robot/body_geometry.hpp"
 #include "foothold/robot/hexapod_model.hpp"
+#include "foothold/robot/robot_io.hpp"
 #include "foothold/sim/simulation_params.hpp"
 
 namespace foothold {
@@ -74,26 +75,6 @@ struct SimulationTruth {
   std::array<Eigen::Vector3d, kLegCount> contact_slip_velocity{};
   /// Sum of the contact forces on each foot in the last step (world frame) [N].
   std::array<Eigen::Vector3d, kLegCount> contact_force{};
-};
-
-/// Sizes of the robot's rigid bodies as the simulator builds them, for
-/// drawing them (constant for one simulation).
-struct BodyShapes {
-  Eigen::Vector3d trunk_size = Eigen::Vector3d::Zero();  ///< box edge lengths x, y, z [m]
-  double link_radius = 0.0;                              ///< radius of every leg capsule [m]
-  /// Segment length of each capsule (coxa, femur, tibia) of each leg, between
-  /// the centres of its end caps [m].
-  std::array<std::array<double, 3>, kLegCount> link_length{};
-  double foot_radius = 0.0;  ///< [m]
-};
-
-/// World poses of every rigid body: the trunk box, the three capsules of each
-/// leg (local x along the segment, centre at the segment's middle) and each
-/// foot sphere's centre.
-struct BodyPoses {
-  Eigen::Isometry3d trunk = Eigen::Isometry3d::Identity();
-  std::array<std::array<Eigen::Isometry3d, 3>, kLegCount> links{};
-  std::array<Eigen::Vector3d, kLegCount> feet{};
 };
 
 class HexapodSimulation {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "foothold/experiments/walk_recording.hpp"
+#include "foothold/recording/walk_recording.hpp"
 #include "foothold/viewer/orbit_camera.hpp"
 #include "foothold/viewer/scene_renderer.hpp"
 

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "foothold/experiments/walk_recording.hpp"
+#include "foothold/recording/walk_recording.hpp"
 
 namespace foothold {
 

@@ -16,7 +16,7 @@
 #include <memory>
 #include <string_view>
 
-#include "foothold/experiments/walk_recording.hpp"
+#include "foothold/recording/walk_recording.hpp"
 #include "foothold/viewer/orbit_camera.hpp"
 
 namespace foothold {

@@ -1,4 +1,4 @@
-#include "foothold/experiments/walk_recording.hpp"
+#include "foothold/recording/walk_recording.hpp"
 
 #include <zlib.h>
 

@@ -1,4 +1,4 @@
-#include "foothold/learning/csv_table.hpp"
+#include "foothold/core/csv_table.hpp"
 
 #include <algorithm>
 #include <cctype>

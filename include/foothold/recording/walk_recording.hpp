@@ -10,8 +10,9 @@
 // Reading checks the magic, the version and every size, and throws
 // InputError naming the file on anything missing, truncated or corrupt.
 //
-// This is plain data with no graphics types, so the experiments module can
-// write it without depending on OpenGL; the viewer module reads it.
+// This is plain data with no graphics and no physics types: the walk runner
+// writes it without depending on OpenGL, and the viewer reads it without
+// depending on the simulator.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -25,8 +26,8 @@
 #include <vector>
 
 #include "foothold/grid/grid.hpp"
+#include "foothold/robot/body_geometry.hpp"
 #include "foothold/robot/hexapod_model.hpp"
-#include "foothold/sim/hexapod_simulation.hpp"
 
 namespace foothold {
 

@@ -1,4 +1,4 @@
-#include "foothold/control/trunk_pose.hpp"
+#include "foothold/robot/trunk_pose.hpp"
 
 #include <algorithm>
 #include <cmath>

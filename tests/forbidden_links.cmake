@@ -1,0 +1,15 @@
+cmake_minimum_required(VERSION 3.25)
+# cmake -DLINKS=FILE -DFORBIDDEN="a;b" -P forbidden_links.cmake
+# Fails when FILE (one linked target or library per line) names any of FORBIDDEN.
+file(STRINGS ${LINKS} links)
+set(found "")
+foreach(name ${FORBIDDEN})
+  if(name IN_LIST links)
+    list(APPEND found ${name})
+  endif()
+endforeach()
+if(found)
+  message(FATAL_ERROR "${LINKS}: links ${found}")
+endif()
+list(LENGTH links count)
+message(STATUS "${LINKS}: ${count} targets and libraries, none of ${FORBIDDEN}")
