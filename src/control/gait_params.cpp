@@ -6,13 +6,12 @@
 #include <sstream>
 #include <string>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/core/text_file.hpp"
 
 namespace foothold {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string number(double v) {
   std::ostringstream s;
@@ -47,11 +46,12 @@ FootholdTiming parseFootholdTiming(std::string_view text) {
 void GaitParams::validate() const {
   requireRange(step_length, 0.0, 0.1, true, "step_length");
   requireRange(lateral_step_length, 0.0, 0.1, true, "lateral_step_length");
-  requireRange(turn_step, 0.0, 30.0 * kDeg, true, "turn_step_deg", kDeg);
+  requireRange(turn_step, 0.0, 30.0 * kRadiansPerDegree, true, "turn_step_deg", kRadiansPerDegree);
   requireRange(step_height, 0.0, 0.1, true, "step_height");
   requireRange(cycle_time, 0.1, 10.0, true, "cycle_time");
   if (trunk_height) requireRange(*trunk_height, 0.0, 0.5, true, "trunk_height");
-  requireRange(touchdown_angle, 30.0 * kDeg, 90.0 * kDeg, false, "touchdown_angle_deg", kDeg);
+  requireRange(touchdown_angle, 30.0 * kRadiansPerDegree, 90.0 * kRadiansPerDegree, false,
+               "touchdown_angle_deg", kRadiansPerDegree);
   requireRange(approach_distance, 0.0, 0.05, true, "approach_distance");
   requireRange(touchdown_speed, 0.0, 1.0, true, "touchdown_speed");
   requireRange(max_reach_depth, 0.0, 0.15, true, "max_reach_depth");
@@ -67,7 +67,8 @@ void GaitParams::validate() const {
   requireRange(height_rate, 0.0, 1.0, true, "height_rate");
   requireRange(height_search_step, 0.0, 0.05, true, "height_search_step");
   requireRange(levelling_gain, 0.0, 50.0, false, "levelling_gain");
-  requireRange(max_levelling, 0.0, 45.0 * kDeg, false, "max_levelling_deg", kDeg);
+  requireRange(max_levelling, 0.0, 45.0 * kRadiansPerDegree, false, "max_levelling_deg",
+               kRadiansPerDegree);
   requireRange(stand_time, 0.0, 10.0, false, "stand_time");
 }
 
@@ -91,10 +92,10 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
   const Field fields[] = {
       {"step_length", &p.step_length, 1.0},
       {"lateral_step_length", &p.lateral_step_length, 1.0},
-      {"turn_step_deg", &p.turn_step, kDeg},
+      {"turn_step_deg", &p.turn_step, kRadiansPerDegree},
       {"step_height", &p.step_height, 1.0},
       {"cycle_time", &p.cycle_time, 1.0},
-      {"touchdown_angle_deg", &p.touchdown_angle, kDeg},
+      {"touchdown_angle_deg", &p.touchdown_angle, kRadiansPerDegree},
       {"approach_distance", &p.approach_distance, 1.0},
       {"touchdown_speed", &p.touchdown_speed, 1.0},
       {"max_reach_depth", &p.max_reach_depth, 1.0},
@@ -110,7 +111,7 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
       {"height_rate", &p.height_rate, 1.0},
       {"height_search_step", &p.height_search_step, 1.0},
       {"levelling_gain", &p.levelling_gain, 1.0},
-      {"max_levelling_deg", &p.max_levelling, kDeg},
+      {"max_levelling_deg", &p.max_levelling, kRadiansPerDegree},
       {"stand_time", &p.stand_time, 1.0},
   };
   auto asNumber = [&](const YAML::Node& node, const std::string& key) {

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <numbers>
 
+#include "foothold/core/angles.hpp"
+
 namespace foothold {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
   char buffer[160];
@@ -77,7 +77,8 @@ FallCause classifyFall(const FallEvidence& e, const FallRules& rules) {
   cause.body_part = "trunk";
   if (e.status == SimulationStatus::kFellTilt) {
     cause.kind = FallCauseKind::kTipOver;
-    cause.detail = format("roll %.1f deg, pitch %.1f deg", e.roll * kRadToDeg, e.pitch * kRadToDeg);
+    cause.detail = format("roll %.1f deg, pitch %.1f deg", e.roll * kDegreesPerRadian,
+                          e.pitch * kDegreesPerRadian);
     return cause;
   }
   cause.kind = FallCauseKind::kTrunkContact;

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <optional>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
@@ -20,7 +21,6 @@ namespace foothold {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 nlohmann::json numberOrNull(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
@@ -269,19 +269,20 @@ void writeEvaluation(const EvaluationResult& result, const std::filesystem::path
     cj["steps_not_achievable"] = c.steps_not_achievable;
     nlohmann::json runs = nlohmann::json::array();
     for (const EvaluationRun& r : c.per_run) {
-      nlohmann::json rj = {{"run", r.run},
-                           {"terrain_seed", r.terrain_seed},
-                           {"walk_seed", r.walk_seed},
-                           {"total_slip", r.total_slip},
-                           {"mean_slip", numberOrNull(r.mean_slip)},
-                           {"slip_samples", r.slip_samples},
-                           {"fell", r.fell},
-                           {"completed", r.completed},
-                           {"steps_not_achievable", r.steps_not_achievable},
-                           {"distance_m", r.distance},
-                           {"heading_error_deg", r.heading_error * kRadToDeg},
-                           {"max_orientation_error_deg", r.max_orientation_error * kRadToDeg},
-                           {"wall_time_s", r.wall_time}};
+      nlohmann::json rj = {
+          {"run", r.run},
+          {"terrain_seed", r.terrain_seed},
+          {"walk_seed", r.walk_seed},
+          {"total_slip", r.total_slip},
+          {"mean_slip", numberOrNull(r.mean_slip)},
+          {"slip_samples", r.slip_samples},
+          {"fell", r.fell},
+          {"completed", r.completed},
+          {"steps_not_achievable", r.steps_not_achievable},
+          {"distance_m", r.distance},
+          {"heading_error_deg", r.heading_error * kDegreesPerRadian},
+          {"max_orientation_error_deg", r.max_orientation_error * kDegreesPerRadian},
+          {"wall_time_s", r.wall_time}};
       if (!r.error.empty()) rj["error"] = r.error;
       runs.push_back(std::move(rj));
     }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "foothold/control/walk_path.hpp"
+#include "foothold/core/angles.hpp"
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
@@ -26,7 +27,6 @@ using experiments_detail::fallCauseJson;
 using experiments_detail::numberOrNull;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 std::size_t causeIndex(FallCauseKind kind) {
   for (std::size_t k = 0; k < kFallCauses.size(); ++k) {
@@ -147,7 +147,7 @@ GauntletCell summariseGauntletCell(TerrainFamily family, const std::string& plan
       const std::size_t k = causeIndex(w.fall_cause.kind);
       if (k < c.falls_by_cause.size()) ++c.falls_by_cause[k];
     } else {
-      heading += std::abs(w.heading_error) * kRadToDeg;
+      heading += std::abs(w.heading_error) * kDegreesPerRadian;
       ++headings;
     }
     if (std::isfinite(w.mean_slip)) {
@@ -250,8 +250,8 @@ void writeGauntlet(const GauntletResult& r, const std::filesystem::path& dir) {
           << w.walk_seed << ',' << outcome << ',' << toString(w.fall_cause.kind) << ','
           << (w.fall_cause.leg >= 0 ? std::string(legName(w.fall_cause.leg)) : std::string()) << ','
           << formatNumber(w.fell ? w.fall_cause.time : kNaN) << ',' << formatNumber(w.mean_slip)
-          << ',' << w.slip_samples << ',' << formatNumber(w.heading_error * kRadToDeg) << ','
-          << formatNumber(w.distance) << ',' << w.steps_not_achievable << ','
+          << ',' << w.slip_samples << ',' << formatNumber(w.heading_error * kDegreesPerRadian)
+          << ',' << formatNumber(w.distance) << ',' << w.steps_not_achievable << ','
           << formatNumber(w.sim_time) << ',' << formatNumber(w.wall_time) << '\n';
     }
   });

@@ -29,8 +29,6 @@
 namespace foothold::experiments_detail {
 namespace {
 
-constexpr double kRadToDeg = 1.0 / kRadiansPerDegree;
-
 std::string fixed(double v, int digits = 3) {
   return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "n/a";
 }
@@ -337,8 +335,8 @@ void markdownRocky(std::ostream& md, const ReproductionRun& run) {
           "| {} | {} | {:.1f}° | {:+.1f}° | {:.1f}° | {:.1f} cm | {:.2f} m | {} | {} |\n", name,
           r.fell ? fmt::format("fell at {:.1f} s", r.fall_time)
                  : (r.completed ? std::string("completed") : std::string(toString(r.status))),
-          r.final_heading * kRadToDeg, r.heading_error * kRadToDeg,
-          r.max_orientation_error * kRadToDeg, 100.0 * run->highest_foothold, r.distance,
+          r.final_heading * kDegreesPerRadian, r.heading_error * kDegreesPerRadian,
+          r.max_orientation_error * kDegreesPerRadian, 100.0 * run->highest_foothold, r.distance,
           fixed(r.mean_slip, 4), r.steps_not_achievable);
     }
     md << "\n"

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/directories.hpp"
@@ -16,8 +17,6 @@
 
 namespace foothold {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 nlohmann::json numberOrNull(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
@@ -41,10 +40,10 @@ nlohmann::json runJson(const RockyRun& run) {
           {"completed", r.completed},
           {"end", r.completed ? "completed"
                               : (r.timed_out ? "timed out" : std::string(toString(r.status)))},
-          {"final_heading_deg", r.final_heading * kRadToDeg},
-          {"commanded_heading_deg", r.commanded_heading * kRadToDeg},
-          {"heading_error_deg", r.heading_error * kRadToDeg},
-          {"max_orientation_error_deg", r.max_orientation_error * kRadToDeg},
+          {"final_heading_deg", r.final_heading * kDegreesPerRadian},
+          {"commanded_heading_deg", r.commanded_heading * kDegreesPerRadian},
+          {"heading_error_deg", r.heading_error * kDegreesPerRadian},
+          {"max_orientation_error_deg", r.max_orientation_error * kDegreesPerRadian},
           {"highest_foothold_m", run.highest_foothold},
           {"distance_m", r.distance},
           {"mean_slip", numberOrNull(r.mean_slip)},
@@ -115,7 +114,7 @@ void writeRockyScenario(const RockyScenarioResult& result, const std::filesystem
                   {"start",
                    {{"x", result.terrain.start.x()},
                     {"y", result.terrain.start.y()},
-                    {"heading_deg", result.terrain.start_heading * kRadToDeg}}}};
+                    {"heading_deg", result.terrain.start_heading * kDegreesPerRadian}}}};
   j["path"] = result.params.path;
   j["map_source"] = std::string(toString(result.params.map_source));
   j["seed"] = result.params.seed;

@@ -9,6 +9,7 @@
 
 #include "foothold/control/standing_pose.hpp"
 #include "foothold/control/walk_path.hpp"
+#include "foothold/core/angles.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/experiment_seeds.hpp"
@@ -19,7 +20,6 @@ namespace foothold {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 const std::vector<std::string> kPrimitiveColumns{"K1",
                                                  "K2",
@@ -221,7 +221,7 @@ WalkSetup SampleCollector::trialSetup(std::size_t trial) const {
     PrimitiveSpec spec;
     spec.kind = c.kind;
     spec.height = c.height;
-    spec.yaw = c.yaw_deg * kDegToRad;
+    spec.yaw = c.yaw_deg * kRadiansPerDegree;
     spec.centre = centres_[static_cast<std::size_t>(leg)];
     spec.footprint_radius = p.footprint_radius;
     spec.mode = StampMode::kAdd;
@@ -330,7 +330,7 @@ TrialSamples SampleCollector::samplesFromPrimitiveWalk(std::size_t trial, const 
   out.trial = trial;
   const PrimitiveStrategyParams& p = protocol_.primitives;
   const PrimitiveConfiguration c = primitiveConfiguration(p, trial);
-  const double yaw = c.yaw_deg * kDegToRad;
+  const double yaw = c.yaw_deg * kRadiansPerDegree;
   // The 3 × 3 ring K1..K3 read must lie on the primitive.
   const double max_offset = p.footprint_radius - std::sqrt(2.0) * setup.terrain.resolution();
   for (int leg : kTripodGroups[static_cast<std::size_t>(c.tripod)]) {

@@ -17,6 +17,7 @@
 #include "foothold/control/planner_foothold_provider.hpp"
 #include "foothold/control/standing_pose.hpp"
 #include "foothold/control/walking_controller.hpp"
+#include "foothold/core/angles.hpp"
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
@@ -34,7 +35,6 @@ using experiments_detail::fallCauseJson;
 using experiments_detail::numberOrNull;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // Sampling period of the trunk path whose length is the distance travelled [s].
 constexpr double kDistancePeriod = 0.2;
 
@@ -674,10 +674,10 @@ void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
   j["timed_out"] = r.timed_out;
   j["distance_m"] = r.distance;
   j["displacement_m"] = r.displacement;
-  j["heading_error_deg"] = r.heading_error * kRadToDeg;
-  j["final_heading_deg"] = r.final_heading * kRadToDeg;
-  j["commanded_heading_deg"] = r.commanded_heading * kRadToDeg;
-  j["max_orientation_error_deg"] = r.max_orientation_error * kRadToDeg;
+  j["heading_error_deg"] = r.heading_error * kDegreesPerRadian;
+  j["final_heading_deg"] = r.final_heading * kDegreesPerRadian;
+  j["commanded_heading_deg"] = r.commanded_heading * kDegreesPerRadian;
+  j["max_orientation_error_deg"] = r.max_orientation_error * kDegreesPerRadian;
   j["mean_slip"] = numberOrNull(r.mean_slip);
   j["total_slip"] = r.total_slip;
   j["stances"] = r.stances.size();
@@ -695,7 +695,8 @@ void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
   if (setup.map_source == MapSource::kSensor) j["approach_scan"] = setup.approach_scan;
   j["select_at"] = std::string(toString(setup.gait.select_at));
   j["robot"] = setup.model.name();
-  j["start"] = {{"x", r.start.x()}, {"y", r.start.y()}, {"yaw_deg", r.start.z() * kRadToDeg}};
+  j["start"] = {
+      {"x", r.start.x()}, {"y", r.start.y()}, {"yaw_deg", r.start.z() * kDegreesPerRadian}};
   j["start_posture"] = {
       {"x", r.stood.x()}, {"y", r.stood.y()}, {"trunk_height_m", r.start_trunk_height}};
   // The engine settings change the slip a run measures: a result names them.

@@ -7,13 +7,12 @@
 #include <set>
 #include <sstream>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/core/text_file.hpp"
 
 namespace foothold {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 // One YAML mapping being read: remembers which keys were used so that the
 // rest can be reported as unknown, and names every key by its full path.
@@ -40,9 +39,9 @@ class Section {
   }
 
   void readDegrees(const std::string& key, double& radians) {
-    double degrees = radians / kDegree;
+    double degrees = radians / kRadiansPerDegree;
     read(key, degrees);
-    radians = degrees * kDegree;
+    radians = degrees * kRadiansPerDegree;
   }
 
   void readString(const std::string& key, std::string& value) {

@@ -6,13 +6,12 @@
 #include <string>
 #include <utility>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/leg_kinematics.hpp"
 
 namespace foothold {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 std::string formatNumber(double value) {
   char buffer[32];
@@ -41,13 +40,14 @@ void validateLimits(const std::string& key, const JointLimits& limits) {
     fail(key, "limits must be finite numbers");
   }
   if (!(limits.min < limits.max)) {
-    fail(key, "inverted joint limits: min (" + formatNumber(limits.min * kRadToDeg) +
-                  " deg) must be less than max (" + formatNumber(limits.max * kRadToDeg) + " deg)");
+    fail(key, "inverted joint limits: min (" + formatNumber(limits.min * kDegreesPerRadian) +
+                  " deg) must be less than max (" + formatNumber(limits.max * kDegreesPerRadian) +
+                  " deg)");
   }
   if (limits.min < -std::numbers::pi || limits.max > std::numbers::pi) {
     fail(key, "limits must lie within [-180, 180] deg, got [" +
-                  formatNumber(limits.min * kRadToDeg) + ", " +
-                  formatNumber(limits.max * kRadToDeg) + "]");
+                  formatNumber(limits.min * kDegreesPerRadian) + ", " +
+                  formatNumber(limits.max * kDegreesPerRadian) + "]");
   }
 }
 

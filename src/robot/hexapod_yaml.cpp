@@ -12,12 +12,11 @@
 #include <sstream>
 #include <string>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 
 namespace foothold {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 /// One YAML mapping being read, with its key path for error messages. The
 /// allowed keys are declared up front so that a misspelt key is reported as
@@ -136,11 +135,11 @@ JointParams readJoint(const Section& leg, std::string_view name) {
   JointParams params;
   params.length = joint.number("length");
   params.mass = joint.number("mass");
-  const Eigen::Vector2d limits = joint.vector<2>("limits_deg") * kDegToRad;
+  const Eigen::Vector2d limits = joint.vector<2>("limits_deg") * kRadiansPerDegree;
   params.limits = {limits[0], limits[1]};
   params.servo.gain = joint.number("servo_gain");
   params.servo.max_torque = joint.number("max_torque");
-  params.servo.max_speed = joint.number("max_speed_deg_per_s") * kDegToRad;
+  params.servo.max_speed = joint.number("max_speed_deg_per_s") * kRadiansPerDegree;
   return params;
 }
 
@@ -170,7 +169,7 @@ HexapodParams readParams(const YAML::Node& root, std::string_view source) {
     const Section mount = mounts.section(legName(index), {"position", "yaw_deg"});
     LegMount& target = params.mounts[static_cast<std::size_t>(index)];
     target.position = mount.vector<3>("position");
-    target.yaw = mount.number("yaw_deg") * kDegToRad;
+    target.yaw = mount.number("yaw_deg") * kRadiansPerDegree;
   }
 
   const Section stance = document.section(
@@ -187,14 +186,17 @@ HexapodParams readParams(const YAML::Node& root, std::string_view source) {
   if (const auto servo_error =
           document.optionalSection("servo_error", {"dead_band_deg", "reference_noise_deg"})) {
     params.servo_error.dead_band =
-        servo_error->number("dead_band_deg", params.servo_error.dead_band / kDegToRad) * kDegToRad;
+        servo_error->number("dead_band_deg", params.servo_error.dead_band / kRadiansPerDegree) *
+        kRadiansPerDegree;
     params.servo_error.reference_noise =
-        servo_error->number("reference_noise_deg", params.servo_error.reference_noise / kDegToRad) *
-        kDegToRad;
+        servo_error->number("reference_noise_deg",
+                            params.servo_error.reference_noise / kRadiansPerDegree) *
+        kRadiansPerDegree;
   }
   if (const auto imu = document.optionalSection("imu", {"angle_noise_deg"})) {
     params.imu.angle_noise =
-        imu->number("angle_noise_deg", params.imu.angle_noise / kDegToRad) * kDegToRad;
+        imu->number("angle_noise_deg", params.imu.angle_noise / kRadiansPerDegree) *
+        kRadiansPerDegree;
   }
   return params;
 }

@@ -6,13 +6,12 @@
 #include <numbers>
 #include <string>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/core/text_file.hpp"
 
 namespace foothold {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double asNumber(const YAML::Node& node, const std::string& prefix, const std::string& key) {
   if (!node.IsScalar()) throw InputError(prefix + key + ": must be a number");
@@ -74,7 +73,7 @@ SimulationParams parseSimulationParams(std::string_view yaml_text, std::string_v
       {"contact_erp", &p.contact_erp, 1.0},
       {"contact_cfm", &p.contact_cfm, 1.0},
       {"servo_frame_period", &p.servo_frame_period, 1.0},
-      {"fall_angle_deg", &p.fall_angle, kDeg},
+      {"fall_angle_deg", &p.fall_angle, kRadiansPerDegree},
       {"trunk_contact_tolerance", &p.trunk_contact_tolerance, 1.0},
       {"trunk_sample_spacing", &p.trunk_sample_spacing, 1.0},
       {"edge_margin", &p.edge_margin, 1.0},

@@ -11,6 +11,7 @@
 
 #include "detail.hpp"
 #include "family_detail.hpp"
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/terrain/block_field.hpp"
 #include "foothold/terrain/bumpy_slope.hpp"
@@ -23,8 +24,6 @@
 
 namespace foothold::family_detail {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 // Stairs: the first riser stands 0.20 m ahead of the start, so the bottom
 // landing [0, 0.50) m holds the start posture (feet up to 0.18 m from the
@@ -86,7 +85,7 @@ FamilyGround pitsGround(ParameterDraw& draw, const GridGeometry& geometry) {
 FamilyGround slopeGround(ParameterDraw& draw, const GridGeometry& geometry,
                          const GroundOptions& options) {
   BumpySlopeParams params;
-  params.inclination = draw.uniform("slope_deg", 5.0, 15.0) * kDegree;
+  params.inclination = draw.uniform("slope_deg", 5.0, 15.0) * kRadiansPerDegree;
   // Walking uphill (downhill direction −x), downhill (+x), across (±y) or
   // diagonally (one of the four diagonals), each a quarter of the seeds.
   double direction_deg = 0.0;
@@ -105,7 +104,7 @@ FamilyGround slopeGround(ParameterDraw& draw, const GridGeometry& geometry,
       break;
   }
   draw.record("downhill_direction_deg", direction_deg);
-  params.downhill_direction = direction_deg * kDegree;
+  params.downhill_direction = direction_deg * kRadiansPerDegree;
   params.anchor = options.anchor;
   params.bumps = RoughTerrainParams{.amplitude = draw.uniform("bump_amplitude", 0.005, 0.015),
                                     .feature_length = 0.08,

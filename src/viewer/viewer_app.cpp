@@ -22,6 +22,7 @@
 #include <string_view>
 #include <thread>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/robot/leg_id.hpp"
 #include "foothold/viewer/offscreen_render.hpp"
 #include "foothold/viewer/rgb_image.hpp"
@@ -29,7 +30,6 @@
 namespace foothold {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr float kPanelWidth = 340.0f;  // [px]
 // The figures of summary.json the panel shows (the file has more).
 constexpr std::string_view kSummaryKeys[] = {
@@ -105,9 +105,9 @@ struct RollPitchYawDeg {
   double roll, pitch, yaw;
 };
 RollPitchYawDeg anglesOf(const Eigen::Matrix3d& r) {
-  return {std::atan2(r(2, 1), r(2, 2)) * kRadToDeg,
-          std::asin(std::clamp(-r(2, 0), -1.0, 1.0)) * kRadToDeg,
-          std::atan2(r(1, 0), r(0, 0)) * kRadToDeg};
+  return {std::atan2(r(2, 1), r(2, 2)) * kDegreesPerRadian,
+          std::asin(std::clamp(-r(2, 0), -1.0, 1.0)) * kDegreesPerRadian,
+          std::atan2(r(1, 0), r(0, 0)) * kDegreesPerRadian};
 }
 
 // What the loop shows: a fixed run, or a live one that grows.

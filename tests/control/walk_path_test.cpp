@@ -6,12 +6,11 @@
 #include <numbers>
 #include <string>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 
 namespace foothold {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(WalkPathTest, ParsesThePapersPath) {
   const auto path = parseWalkPath("forward 0.5; left 0.06; turn 45; forward 0.1");
@@ -21,9 +20,9 @@ TEST(WalkPathTest, ParsesThePapersPath) {
   EXPECT_EQ(path[1].kind, PathSegment::Kind::kLateral);
   EXPECT_DOUBLE_EQ(path[1].amount, 0.06);
   EXPECT_EQ(path[2].kind, PathSegment::Kind::kTurn);
-  EXPECT_NEAR(path[2].amount, 45.0 * kDeg, 1e-15);
+  EXPECT_NEAR(path[2].amount, 45.0 * kRadiansPerDegree, 1e-15);
   EXPECT_DOUBLE_EQ(path[3].amount, 0.1);
-  EXPECT_NEAR(totalTurn(path), 45.0 * kDeg, 1e-15);
+  EXPECT_NEAR(totalTurn(path), 45.0 * kRadiansPerDegree, 1e-15);
 }
 
 TEST(WalkPathTest, BackRightAndNegativeTurnsAreTheOtherWay) {
@@ -32,7 +31,7 @@ TEST(WalkPathTest, BackRightAndNegativeTurnsAreTheOtherWay) {
   EXPECT_DOUBLE_EQ(path[0].amount, -0.2);
   EXPECT_EQ(path[1].kind, PathSegment::Kind::kLateral);
   EXPECT_DOUBLE_EQ(path[1].amount, -0.03);
-  EXPECT_NEAR(path[2].amount, -30.0 * kDeg, 1e-15);
+  EXPECT_NEAR(path[2].amount, -30.0 * kRadiansPerDegree, 1e-15);
 }
 
 void expectError(const std::string& text, const std::string& fragment) {
@@ -60,7 +59,7 @@ TEST(WalkPathTest, PlanCutsSegmentsIntoEqualStepsWithinTheLimits) {
   GaitParams gait;
   gait.step_length = 0.04;
   gait.lateral_step_length = 0.03;
-  gait.turn_step = 8.0 * kDeg;
+  gait.turn_step = 8.0 * kRadiansPerDegree;
   const auto steps =
       planBodySteps(parseWalkPath("forward 0.5; left 0.06; turn 45; back 0.08"), gait);
   // 0.5 / 0.04 = 12.5 → 13; 0.06 / 0.03 = 2; 45 / 8 → 6; 0.08 / 0.04 = 2 exactly.
@@ -76,7 +75,7 @@ TEST(WalkPathTest, PlanCutsSegmentsIntoEqualStepsWithinTheLimits) {
   }
   EXPECT_NEAR(x, 0.5 - 0.08, 1e-12);
   EXPECT_NEAR(y, 0.06, 1e-12);
-  EXPECT_NEAR(yaw, 45.0 * kDeg, 1e-12);
+  EXPECT_NEAR(yaw, 45.0 * kRadiansPerDegree, 1e-12);
   EXPECT_NEAR(steps[0].dx, 0.5 / 13, 1e-15);
   EXPECT_TRUE(planBodySteps(parseWalkPath("forward 0"), gait).empty());
 }

@@ -18,6 +18,7 @@
 #include "foothold/control/foothold_provider.hpp"
 #include "foothold/control/kinematic_robot.hpp"
 #include "foothold/control/standing_pose.hpp"
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/trunk_pose.hpp"
 
@@ -25,8 +26,6 @@ namespace foothold {
 namespace {
 
 using Ground = GroundHeight;
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Ground flatGround() {
   return [](const Eigen::Vector2d&) { return 0.0; };
@@ -195,15 +194,15 @@ TEST(WalkingControllerTest, TurnsAndSidestepsByTheCommandedAmounts) {
   const GaitParams gait;
   TestProvider provider(model, flatGround());
   const std::vector<PathSegment> path = {{PathSegment::Kind::kLateral, 0.06},
-                                         {PathSegment::Kind::kTurn, 45.0 * kDeg}};
+                                         {PathSegment::Kind::kTurn, 45.0 * kRadiansPerDegree}};
   const WalkLog log = walk(model, gait, planBodySteps(path, gait), provider, flatGround());
   const WalkingController* controller = log.controller.get();
   ASSERT_TRUE(log.finished);
   const Eigen::Isometry3d& pose = controller->commandedTrunkPose();
   EXPECT_NEAR(pose.translation().x(), 0.5, 1e-9);
   EXPECT_NEAR(pose.translation().y(), 0.56, 1e-9);
-  EXPECT_NEAR(rollPitchYaw(pose.linear()).yaw, 45.0 * kDeg, 1e-9);
-  EXPECT_NEAR(controller->finalCommandedHeading(), 45.0 * kDeg, 1e-12);
+  EXPECT_NEAR(rollPitchYaw(pose.linear()).yaw, 45.0 * kRadiansPerDegree, 1e-9);
+  EXPECT_NEAR(controller->finalCommandedHeading(), 45.0 * kRadiansPerDegree, 1e-12);
 }
 
 TEST(WalkingControllerTest, SwingFootSearchesDownForLowerGround) {

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/trunk_pose.hpp"
 #include "foothold/sim/simulation_yaml.hpp"
@@ -24,8 +25,6 @@
 namespace foothold {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
 // A plane z = tan(slope) · (position along `uphill_deg`); slope 0 is flat.
 HeightGrid plane(double size, double slope_deg = 0.0, double uphill_deg = 0.0) {
   GridGeometry g;
@@ -33,10 +32,11 @@ HeightGrid plane(double size, double slope_deg = 0.0, double uphill_deg = 0.0) {
   g.rows = static_cast<int>(std::lround(size / g.resolution)) + 1;
   g.cols = g.rows;
   HeightGrid grid(g);
-  const Eigen::Vector2d d(std::cos(uphill_deg * kDeg), std::sin(uphill_deg * kDeg));
+  const Eigen::Vector2d d(std::cos(uphill_deg * kRadiansPerDegree),
+                          std::sin(uphill_deg * kRadiansPerDegree));
   for (int i = 0; i < g.rows; ++i) {
     for (int j = 0; j < g.cols; ++j) {
-      grid(i, j) = std::tan(slope_deg * kDeg) * cellCentre(g, {i, j}).dot(d);
+      grid(i, j) = std::tan(slope_deg * kRadiansPerDegree) * cellCentre(g, {i, j}).dot(d);
     }
   }
   return grid;
@@ -60,8 +60,8 @@ TEST(WalkRunTest, WalksHalfAMetreStraightOnFlatGroundWithoutFallingOrSlipping) {
   EXPECT_EQ(r.status, SimulationStatus::kRunning);
   EXPECT_GT(r.displacement, 0.45);
   EXPECT_LT(r.displacement, 0.55);
-  EXPECT_LT(std::abs(r.heading_error), 3.0 * kDeg);
-  EXPECT_LT(r.max_orientation_error, 3.0 * kDeg);
+  EXPECT_LT(std::abs(r.heading_error), 3.0 * kRadiansPerDegree);
+  EXPECT_LT(r.max_orientation_error, 3.0 * kRadiansPerDegree);
   EXPECT_EQ(r.steps_not_achievable, 0);
   EXPECT_EQ(r.unreachable_targets, 0);
   EXPECT_EQ(r.planner, "nominal");
@@ -117,7 +117,7 @@ TEST(WalkRunTest, WritesTheResultFiles) {
   EXPECT_TRUE(j.contains("start_posture"));
   EXPECT_EQ(j["seed"].get<std::uint64_t>(), 1u);
   EXPECT_EQ(j["stances"].get<std::size_t>(), result.stances.size());
-  EXPECT_NEAR(j["heading_error_deg"].get<double>(), result.heading_error / kDeg, 1e-9);
+  EXPECT_NEAR(j["heading_error_deg"].get<double>(), result.heading_error / kRadiansPerDegree, 1e-9);
 
   auto lines = [](const std::filesystem::path& p) {
     std::ifstream in(p);
@@ -151,8 +151,8 @@ TEST(WalkRunTest, TheQuickStepProfileWalksStraightWithoutSlippingAndRepeats) {
   EXPECT_FALSE(r.fell);
   EXPECT_GT(r.displacement, 0.45);
   EXPECT_LT(r.displacement, 0.55);
-  EXPECT_LT(std::abs(r.heading_error), 3.0 * kDeg);
-  EXPECT_LT(r.max_orientation_error, 3.0 * kDeg);
+  EXPECT_LT(std::abs(r.heading_error), 3.0 * kRadiansPerDegree);
+  EXPECT_LT(r.max_orientation_error, 3.0 * kRadiansPerDegree);
   EXPECT_GE(r.slip_samples, 36);
   ASSERT_TRUE(std::isfinite(r.mean_slip));
   EXPECT_LT(r.mean_slip, 0.1);
@@ -220,7 +220,7 @@ TEST(WalkRunTest, ImuLevellingKeepsTheTrunkLevelOnASideSlope) {
   const WalkResult unlevelled = runWalk(setup);
   ASSERT_TRUE(levelled.completed);
   ASSERT_TRUE(unlevelled.completed);
-  EXPECT_LT(levelled.max_orientation_error, 1.5 * kDeg);
+  EXPECT_LT(levelled.max_orientation_error, 1.5 * kRadiansPerDegree);
   EXPECT_LT(meanTilt(levelled), 0.75 * meanTilt(unlevelled));
 }
 
@@ -247,7 +247,7 @@ TEST(WalkRunTest, WalkingOffACliffIsAFallNotAnError) {
 TEST(WalkRunTest, ATiltedStanceIsATipOverInTheSummary) {
   // A fall limit of 0.1° makes the gait's own sway a tip-over.
   WalkSetup setup = setupFor(plane(1.2), "forward 0.3");
-  setup.sim.fall_angle = 0.1 * kDeg;
+  setup.sim.fall_angle = 0.1 * kRadiansPerDegree;
   const WalkResult r = runWalk(setup);
   ASSERT_TRUE(r.fell);
   EXPECT_EQ(r.status, SimulationStatus::kFellTilt);

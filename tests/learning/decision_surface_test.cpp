@@ -12,6 +12,7 @@
 #include <numbers>
 #include <random>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "learning/synthetic_samples.hpp"
 #include "learning/test_support.hpp"
@@ -137,17 +138,16 @@ TEST(DecisionSurface, PredictionsDoNotDependOnUnits) {
   const SampleSet metres = makeSyntheticSamples(2000, kNoise, truth);
   // The same data with K1, K2 in millimetres and K3 in degrees.
   constexpr double kMm = 1000.0;
-  constexpr double kDeg = 180.0 / std::numbers::pi;
   SampleSet other = metres;
   for (auto& sample : other.samples) {
     sample.k.k1 *= kMm;
     sample.k.k2 *= kMm;
-    sample.k.k3 *= kDeg;
+    sample.k.k3 *= kDegreesPerRadian;
   }
   const DecisionSurface a = DecisionSurface::fit(discretiseSamples(metres, kK1K2K3, {7}), {3});
   const DecisionSurface b = DecisionSurface::fit(discretiseSamples(other, kK1K2K3, {7}), {3});
   for (const auto& k : probePoints(300, 0.2)) {
-    const TerrainCoefficients k_other{k.k1 * kMm, k.k2 * kMm, k.k3 * kDeg, k.k4};
+    const TerrainCoefficients k_other{k.k1 * kMm, k.k2 * kMm, k.k3 * kDegreesPerRadian, k.k4};
     EXPECT_NEAR(a.evaluate(k), b.evaluate(k_other), 1e-9);
     EXPECT_EQ(a.inBounds(k), b.inBounds(k_other));
   }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/leg_kinematics.hpp"
 
@@ -16,7 +17,6 @@ namespace foothold {
 namespace {
 
 constexpr double kTolerance = 1e-12;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Belter et al. 2010, §III: Ragno weighs 2.155 kg and fits in a 33 × 30 cm box.
 constexpr double kRagnoMass = 2.155;
@@ -80,11 +80,11 @@ TEST(HexapodModel, NominalFeetRestOnFlatGroundAtTheTrunkHeight) {
 
 TEST(HexapodModel, MountYawIsNormalised) {
   HexapodParams params;
-  params.mounts[kLegLF].yaw = 405.0 * kDeg;
-  params.mounts[kLegRF].yaw = -405.0 * kDeg;
+  params.mounts[kLegLF].yaw = 405.0 * kRadiansPerDegree;
+  params.mounts[kLegRF].yaw = -405.0 * kRadiansPerDegree;
   const HexapodModel model(params);
-  EXPECT_NEAR(model.mount(kLegLF).yaw, 45.0 * kDeg, kTolerance);
-  EXPECT_NEAR(model.mount(kLegRF).yaw, -45.0 * kDeg, kTolerance);
+  EXPECT_NEAR(model.mount(kLegLF).yaw, 45.0 * kRadiansPerDegree, kTolerance);
+  EXPECT_NEAR(model.mount(kLegRF).yaw, -45.0 * kRadiansPerDegree, kTolerance);
   EXPECT_THROW((void)model.mount(6), InputError);
   EXPECT_THROW((void)model.nominalFootInTrunk(-1), InputError);
 }
@@ -148,7 +148,7 @@ TEST(HexapodModel, InvalidParametersNameTheirKey) {
 
 TEST(HexapodModel, InvertedLimitsMessageShowsDegrees) {
   HexapodParams params;
-  params.leg.femur.limits = {30.0 * kDeg, 10.0 * kDeg};
+  params.leg.femur.limits = {30.0 * kRadiansPerDegree, 10.0 * kRadiansPerDegree};
   try {
     const HexapodModel model(params);
     FAIL() << "inverted limits accepted";

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 
 namespace foothold {
@@ -14,7 +15,6 @@ namespace {
 
 constexpr std::uint64_t kSeed = 20100503;  // one seed for every random test here
 constexpr double kTolerance = 1e-9;        // angle [rad] and position [m] round trips
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr int kSamplesPerLeg = 2000;
 
 LegAngles randomAnglesWithinLimits(const HexapodModel& model, std::mt19937_64& rng) {
@@ -83,7 +83,7 @@ double kneeSide(const HexapodModel& model, int leg, const LegAngles& angles) {
 TEST(LegKinematics, KneeDownIsTheOtherPlanarSolution) {
   // Widen the tibia range so both planar solutions are legal.
   HexapodParams params;
-  params.leg.tibia.limits = {-170.0 * kDeg, 170.0 * kDeg};
+  params.leg.tibia.limits = {-170.0 * kRadiansPerDegree, 170.0 * kRadiansPerDegree};
   const HexapodModel model(params);
   std::mt19937_64 rng(kSeed + 2);
   std::uniform_real_distribution<double> femur(-0.3, 1.5);
@@ -240,11 +240,11 @@ TEST(LegKinematics, UnreachableTargetsReportWhy) {
       IKStatus expected;
     };
     const Case cases[] = {
-        {kJointCoxa, geometry.coxa.limits.max + 5 * kDeg, IKStatus::kCoxaLimit},
-        {kJointCoxa, geometry.coxa.limits.min - 5 * kDeg, IKStatus::kCoxaLimit},
-        {kJointFemur, geometry.femur.limits.min - 5 * kDeg, IKStatus::kFemurLimit},
-        {kJointTibia, geometry.tibia.limits.max + 5 * kDeg, IKStatus::kTibiaLimit},
-        {kJointTibia, geometry.tibia.limits.min - 5 * kDeg, IKStatus::kTibiaLimit},
+        {kJointCoxa, geometry.coxa.limits.max + 5 * kRadiansPerDegree, IKStatus::kCoxaLimit},
+        {kJointCoxa, geometry.coxa.limits.min - 5 * kRadiansPerDegree, IKStatus::kCoxaLimit},
+        {kJointFemur, geometry.femur.limits.min - 5 * kRadiansPerDegree, IKStatus::kFemurLimit},
+        {kJointTibia, geometry.tibia.limits.max + 5 * kRadiansPerDegree, IKStatus::kTibiaLimit},
+        {kJointTibia, geometry.tibia.limits.min - 5 * kRadiansPerDegree, IKStatus::kTibiaLimit},
     };
     for (const Case& c : cases) {
       LegAngles angles = nominal;
@@ -264,8 +264,8 @@ TEST(LegKinematics, UnreachableTargetsReportWhy) {
 TEST(LegKinematics, SeveralViolationsReportTheFirstAndFlagAll) {
   const HexapodModel model;
   LegAngles angles = solveLegIK(model, kLegRF, model.nominalFootInTrunk(kLegRF)).angles;
-  angles[kJointCoxa] = 70 * kDeg;
-  angles[kJointTibia] = -15 * kDeg;
+  angles[kJointCoxa] = 70 * kRadiansPerDegree;
+  angles[kJointTibia] = -15 * kRadiansPerDegree;
   const IKResult ik = solveLegIK(model, kLegRF, legFK(model, kLegRF, angles));
   EXPECT_EQ(ik.reason, IKStatus::kCoxaLimit);
   EXPECT_EQ(ik.joints_out_of_limits, (1u << kJointCoxa) | (1u << kJointTibia));

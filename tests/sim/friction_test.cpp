@@ -14,6 +14,7 @@
 #include <string>
 #include <tuple>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/sim/simulation_yaml.hpp"
 #include "foothold/sim/sliding_block.hpp"
@@ -24,11 +25,10 @@ namespace {
 constexpr double kG = 9.81;
 constexpr double kMu = 0.5;
 constexpr double kDuration = 0.4;
-constexpr double kDeg = std::numbers::pi / 180.0;
 // Sliding distances must match the closed form to 3 %, directions to 5°;
 // a body that should hold may creep at most 0.1 mm.
 constexpr double kDistanceTolerance = 0.03;
-constexpr double kDirectionTolerance = 5.0 * kDeg;
+constexpr double kDirectionTolerance = 5.0 * kRadiansPerDegree;
 constexpr double kHoldTolerance = 1e-4;
 
 // A plane through the origin descending along `downhill_deg` with slope `slope_deg`.
@@ -39,8 +39,9 @@ HeightGrid plane(double slope_deg, double downhill_deg) {
   g.resolution = 0.01;
   g.origin = Eigen::Vector2d(-0.3, -0.3);
   HeightGrid grid(g);
-  const double t = std::tan(slope_deg * kDeg);
-  const Eigen::Vector2d d(std::cos(downhill_deg * kDeg), std::sin(downhill_deg * kDeg));
+  const double t = std::tan(slope_deg * kRadiansPerDegree);
+  const Eigen::Vector2d d(std::cos(downhill_deg * kRadiansPerDegree),
+                          std::sin(downhill_deg * kRadiansPerDegree));
   for (int i = 0; i < g.rows; ++i) {
     for (int j = 0; j < g.cols; ++j)
       grid(i, j) = -t * cellCentre(g, {i, j}).dot(d);
@@ -98,10 +99,12 @@ TEST_P(SlopeDirections, SlidesDownASteepSlopeAsCoulombSays) {
   const double downhill = std::get<2>(GetParam());
   const double slope = 30.0;  // steeper than atan(0.5) = 26.6°
   const SlidingBlockResult r = simulateSlidingBlock(plane(slope, downhill), rig(GetParam()));
-  const double a = kG * (std::sin(slope * kDeg) - kMu * std::cos(slope * kDeg));
+  const double a =
+      kG * (std::sin(slope * kRadiansPerDegree) - kMu * std::cos(slope * kRadiansPerDegree));
   const double expected = 0.5 * a * kDuration * kDuration;
   EXPECT_NEAR(r.displacement.norm(), expected, kDistanceTolerance * expected);
-  const Eigen::Vector2d d(std::cos(downhill * kDeg), std::sin(downhill * kDeg));
+  const Eigen::Vector2d d(std::cos(downhill * kRadiansPerDegree),
+                          std::sin(downhill * kRadiansPerDegree));
   EXPECT_LT(angleBetween(r.displacement.head<2>(), d), kDirectionTolerance);
 }
 
@@ -124,7 +127,8 @@ TEST_P(PushDirections, PushedBodySlidesOnFlatGroundAsCoulombSays) {
   const double direction = std::get<2>(GetParam());
   SlidingBlockSetup setup = rig(GetParam());
   const double force = 4.0;  // > μ·m·g = 2.45 N
-  const Eigen::Vector2d d(std::cos(direction * kDeg), std::sin(direction * kDeg));
+  const Eigen::Vector2d d(std::cos(direction * kRadiansPerDegree),
+                          std::sin(direction * kRadiansPerDegree));
   setup.push = Eigen::Vector3d(force * d.x(), force * d.y(), 0.0);
   const SlidingBlockResult r = simulateSlidingBlock(plane(0.0, 0.0), setup);
   const double expected = 0.5 * (force / setup.mass - kMu * kG) * kDuration * kDuration;
@@ -137,8 +141,8 @@ TEST_P(PushDirections, PushedBelowTheFrictionLimitStaysOnFlatGround) {
   const double direction = std::get<2>(GetParam());
   SlidingBlockSetup setup = rig(GetParam());
   const double force = 0.9 * kMu * setup.mass * kG;
-  setup.push =
-      Eigen::Vector3d(force * std::cos(direction * kDeg), force * std::sin(direction * kDeg), 0.0);
+  setup.push = Eigen::Vector3d(force * std::cos(direction * kRadiansPerDegree),
+                               force * std::sin(direction * kRadiansPerDegree), 0.0);
   const SlidingBlockResult r = simulateSlidingBlock(plane(0.0, 0.0), setup);
   EXPECT_LT(r.displacement.head<2>().norm(), kHoldTolerance);
 }

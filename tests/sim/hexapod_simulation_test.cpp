@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "foothold/control/standing_pose.hpp"
+#include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/leg_kinematics.hpp"
 #include "foothold/robot/trunk_pose.hpp"
@@ -23,7 +24,6 @@
 namespace foothold {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kTrunkHeight = 0.04;
 
 HeightGrid flat(double size = 0.6) {
@@ -68,13 +68,14 @@ TEST(HexapodSimulationTest, ServosTrackReferencesWithTheKinematicsSign) {
   run(sim, command, 0.3);
   const Eigen::Vector3d foot_before = sim.truth().foot_centre[kLegLF];
   // Lift the left front leg (femur up) and swing it forward (coxa +).
-  command.joint_targets[kLegLF][kJointCoxa] += 10.0 * kDeg;
-  command.joint_targets[kLegLF][kJointFemur] += 15.0 * kDeg;
+  command.joint_targets[kLegLF][kJointCoxa] += 10.0 * kRadiansPerDegree;
+  command.joint_targets[kLegLF][kJointFemur] += 15.0 * kRadiansPerDegree;
   run(sim, command, 0.5);
   ASSERT_EQ(sim.status(), SimulationStatus::kRunning);
   const LegAngles& measured = sim.truth().joint_angles[kLegLF];
   for (int j = 0; j < 3; ++j) {
-    EXPECT_NEAR(measured[j], command.joint_targets[kLegLF][j], 1.5 * kDeg) << "joint " << j;
+    EXPECT_NEAR(measured[j], command.joint_targets[kLegLF][j], 1.5 * kRadiansPerDegree)
+        << "joint " << j;
   }
   const Eigen::Vector3d foot_after = sim.truth().foot_centre[kLegLF];
   EXPECT_GT(foot_after.z() - foot_before.z(), 0.01);
@@ -84,27 +85,28 @@ TEST(HexapodSimulationTest, ServosTrackReferencesWithTheKinematicsSign) {
 
 TEST(HexapodSimulationTest, DeadBandStopsTheServoShortOfItsReference) {
   HexapodParams params;
-  params.servo_error.dead_band = 2.0 * kDeg;
+  params.servo_error.dead_band = 2.0 * kRadiansPerDegree;
   params.servo_error.reference_noise = 0.0;
   const HeightGrid terrain = flat();
   HexapodSimulation sim(HexapodModel(params), terrain, SimulationParams{}, 1);
   const StandingPose pose = stand(sim);
   RobotCommand command = hold(pose);
-  command.joint_targets[kLegLM][kJointFemur] += 20.0 * kDeg;  // lift LM into the air
+  command.joint_targets[kLegLM][kJointFemur] += 20.0 * kRadiansPerDegree;  // lift LM into the air
   run(sim, command, 0.5);
   const double lifted = sim.truth().joint_angles[kLegLM][kJointFemur];
   // Within the dead band of the new reference the servo does not act: the
   // joint does not move towards it (under the leg's weight it may creep
   // down, by less than the rest of the band, until the servo catches it).
-  command.joint_targets[kLegLM][kJointFemur] = lifted + 1.5 * kDeg;
+  command.joint_targets[kLegLM][kJointFemur] = lifted + 1.5 * kRadiansPerDegree;
   run(sim, command, 0.3);
   const double held = sim.truth().joint_angles[kLegLM][kJointFemur];
-  EXPECT_LT(held, lifted + 0.05 * kDeg);
-  EXPECT_GT(held, lifted - 0.55 * kDeg);
+  EXPECT_LT(held, lifted + 0.05 * kRadiansPerDegree);
+  EXPECT_GT(held, lifted - 0.55 * kRadiansPerDegree);
   // Beyond it: the joint moves and stops one dead band short.
-  command.joint_targets[kLegLM][kJointFemur] = lifted + 6.0 * kDeg;
+  command.joint_targets[kLegLM][kJointFemur] = lifted + 6.0 * kRadiansPerDegree;
   run(sim, command, 0.3);
-  EXPECT_NEAR(sim.truth().joint_angles[kLegLM][kJointFemur], lifted + 4.0 * kDeg, 0.2 * kDeg);
+  EXPECT_NEAR(sim.truth().joint_angles[kLegLM][kJointFemur], lifted + 4.0 * kRadiansPerDegree,
+              0.2 * kRadiansPerDegree);
 }
 
 TEST(HexapodSimulationTest, BodiesAgreeWithTheForwardKinematics) {
@@ -154,8 +156,8 @@ TEST(HexapodSimulationTest, StandsWithoutDrifting) {
     EXPECT_LT((now.translation() - settled.translation()).head<2>().norm(), 6e-3) << 2 * k << " s";
     EXPECT_NEAR(now.translation().z(), settled.translation().z(), 1e-3) << 2 * k << " s";
     const RollPitchYaw a = rollPitchYaw(now.linear());
-    EXPECT_LT(std::abs(a.yaw), 1.5 * kDeg) << 2 * k << " s";
-    EXPECT_LT(tiltMagnitude(a), 0.5 * kDeg) << 2 * k << " s";
+    EXPECT_LT(std::abs(a.yaw), 1.5 * kRadiansPerDegree) << 2 * k << " s";
+    EXPECT_LT(tiltMagnitude(a), 0.5 * kRadiansPerDegree) << 2 * k << " s";
   }
   EXPECT_NEAR(sim.truth().trunk_pose.translation().z(), sim.model().trunkOriginHeight(kTrunkHeight),
               4e-3);
@@ -189,7 +191,7 @@ TEST(HexapodSimulationTest, DroppedOnItsSideIsAFall) {
   HexapodSimulation sim(HexapodModel(), terrain, SimulationParams{}, 1);
   const StandingPose pose = stand(sim);
   const Eigen::Vector3d above(centreOf(terrain).x(), centreOf(terrain).y(), 0.15);
-  sim.place(poseFromRollPitchYaw(above, 80.0 * kDeg, 0.0, 0.0), pose.joints);
+  sim.place(poseFromRollPitchYaw(above, 80.0 * kRadiansPerDegree, 0.0, 0.0), pose.joints);
   run(sim, hold(pose), 1.0);
   EXPECT_EQ(sim.status(), SimulationStatus::kFellTilt);
   EXPECT_THROW(sim.step(hold(pose)), std::logic_error);
@@ -201,7 +203,7 @@ TEST(HexapodSimulationTest, TrunkLandingOnTheGroundIsAFall) {
   // Legs folded up over the trunk: nothing holds it when it drops.
   std::array<LegAngles, kLegCount> folded{};
   for (LegAngles& q : folded)
-    q = LegAngles(0.0, 100.0 * kDeg, -30.0 * kDeg);
+    q = LegAngles(0.0, 100.0 * kRadiansPerDegree, -30.0 * kRadiansPerDegree);
   const Eigen::Vector3d p(centreOf(terrain).x(), centreOf(terrain).y(), 0.04);
   sim.place(poseFromRollPitchYaw(p, 0.0, 0.0, 0.0), folded);
   RobotCommand command;

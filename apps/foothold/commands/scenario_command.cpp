@@ -12,6 +12,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "foothold/core/angles.hpp"
 #include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
@@ -86,8 +87,6 @@ void runScenario(const ScenarioOptions& o) {
       problems.push_back(fmt::format("3-D image of the {} run: {}", run, e.what()));
     }
   }
-
-  constexpr double kDeg = 180.0 / std::numbers::pi;
   for (const auto& [label, run] :
        {std::pair{"nominal", &r.nominal}, std::pair{"learned", &r.learned}}) {
     const WalkResult& w = run->result;
@@ -97,8 +96,9 @@ void runScenario(const ScenarioOptions& o) {
         label,
         w.fell ? fmt::format("fell at {:.1f} s", w.fall_time)
                : (w.completed ? std::string("completed") : std::string(toString(w.status))),
-        w.final_heading * kDeg, w.commanded_heading * kDeg, w.heading_error * kDeg,
-        w.max_orientation_error * kDeg, 100.0 * run->highest_foothold, w.distance);
+        w.final_heading * kDegreesPerRadian, w.commanded_heading * kDegreesPerRadian,
+        w.heading_error * kDegreesPerRadian, w.max_orientation_error * kDegreesPerRadian,
+        100.0 * run->highest_foothold, w.distance);
   }
   for (const std::string& p : problems)
     std::cout << "figure problem: " << p << '\n';

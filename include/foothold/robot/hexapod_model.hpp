@@ -28,15 +28,10 @@
 #include <numbers>
 #include <string>
 
+#include "foothold/core/angles.hpp"
 #include "foothold/robot/leg_id.hpp"
 
 namespace foothold {
-
-namespace robot_detail {
-constexpr double deg(double degrees) {
-  return degrees * std::numbers::pi / 180.0;
-}
-}  // namespace robot_detail
 
 /// Range of one joint angle [rad], inclusive.
 struct JointLimits {
@@ -85,11 +80,11 @@ struct FootParams {
 /// positive = up. Ragno stands femur up, tibia down (tibia < 0).
 struct LegParams {
   /// Coxa: yaw about the trunk z axis at the mount; length is horizontal.
-  JointParams coxa{0.040, 0.055, {robot_detail::deg(-50.0), robot_detail::deg(50.0)}, {}};
+  JointParams coxa{0.040, 0.055, {radiansFromDegrees(-50.0), radiansFromDegrees(50.0)}, {}};
   /// Femur: pitch in the leg's vertical plane.
-  JointParams femur{0.070, 0.075, {robot_detail::deg(-20.0), robot_detail::deg(100.0)}, {}};
+  JointParams femur{0.070, 0.075, {radiansFromDegrees(-20.0), radiansFromDegrees(100.0)}, {}};
   /// Tibia: pitch relative to the femur; the foot's mass is part of it.
-  JointParams tibia{0.110, 0.045, {robot_detail::deg(-160.0), robot_detail::deg(-30.0)}, {}};
+  JointParams tibia{0.110, 0.045, {radiansFromDegrees(-160.0), radiansFromDegrees(-30.0)}, {}};
   FootParams foot;
 
   /// Joint j of the chain: 0 coxa, 1 femur, 2 tibia.
@@ -135,14 +130,14 @@ struct StanceParams {
 /// The foot-position error of the real robot, reproduced by the simulator.
 struct ServoErrorParams {
   /// Errors smaller than this produce no motion [rad], ≥ 0.
-  double dead_band = robot_detail::deg(0.3);
+  double dead_band = radiansFromDegrees(0.3);
   /// Standard deviation of zero-mean noise added to each reference angle [rad], ≥ 0.
-  double reference_noise = robot_detail::deg(0.5);
+  double reference_noise = radiansFromDegrees(0.5);
 };
 
 /// The inertial measurement unit that measures trunk pitch and roll.
 struct ImuParams {
-  double angle_noise = robot_detail::deg(0.5);  ///< std of pitch and roll readings [rad], ≥ 0
+  double angle_noise = radiansFromDegrees(0.5);  ///< std of pitch and roll readings [rad], ≥ 0
 };
 
 /// Everything a HexapodModel is built from. Default values: Ragno.
@@ -152,12 +147,12 @@ struct HexapodParams {
   LegParams leg;
   /// Mounts in leg order LF, LM, LR, RF, RM, RR (leg_id.hpp).
   std::array<LegMount, kLegCount> mounts = {{
-      {{0.065, 0.040, 0.0}, robot_detail::deg(45.0)},
-      {{0.000, 0.040, 0.0}, robot_detail::deg(90.0)},
-      {{-0.065, 0.040, 0.0}, robot_detail::deg(135.0)},
-      {{0.065, -0.040, 0.0}, robot_detail::deg(-45.0)},
-      {{0.000, -0.040, 0.0}, robot_detail::deg(-90.0)},
-      {{-0.065, -0.040, 0.0}, robot_detail::deg(-135.0)},
+      {{0.065, 0.040, 0.0}, radiansFromDegrees(45.0)},
+      {{0.000, 0.040, 0.0}, radiansFromDegrees(90.0)},
+      {{-0.065, 0.040, 0.0}, radiansFromDegrees(135.0)},
+      {{0.065, -0.040, 0.0}, radiansFromDegrees(-45.0)},
+      {{0.000, -0.040, 0.0}, radiansFromDegrees(-90.0)},
+      {{-0.065, -0.040, 0.0}, radiansFromDegrees(-135.0)},
   }};
   StanceParams stance;
   ServoErrorParams servo_error;
