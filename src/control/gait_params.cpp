@@ -7,17 +7,12 @@
 #include <string>
 
 #include "foothold/core/angles.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/core/text_file.hpp"
 
 namespace foothold {
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Inclusive or exclusive range check with the YAML key name in the message.
 void requireRange(double value, double lo, double hi, bool lo_open, std::string_view key,
@@ -25,8 +20,9 @@ void requireRange(double value, double lo, double hi, bool lo_open, std::string_
   const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
   if (!ok) {
     throw InputError("gait parameter " + std::string(key) + ": must be in " +
-                     (lo_open ? "(" : "[") + number(lo / shown_scale) + ", " +
-                     number(hi / shown_scale) + "], got " + number(value / shown_scale));
+                     (lo_open ? "(" : "[") + formatRounded(lo / shown_scale) + ", " +
+                     formatRounded(hi / shown_scale) + "], got " +
+                     formatRounded(value / shown_scale));
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -133,12 +134,30 @@ std::optional<double> parseNumber(std::string_view field) noexcept {
   return value;
 }
 
-std::string formatNumber(double value) {
-  if (std::isnan(value)) return "nan";
+void appendNumber(std::string& text, double value) {
+  if (std::isnan(value)) {
+    text += "nan";
+    return;
+  }
   char buffer[64];
   const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  if (error != std::errc{}) return "nan";  // cannot happen with 64 characters
-  return std::string(buffer, end);
+  if (error != std::errc{}) {  // cannot happen with 64 characters
+    text += "nan";
+    return;
+  }
+  text.append(buffer, end);
+}
+
+std::string formatNumber(double value) {
+  std::string text;
+  appendNumber(text, value);
+  return text;
+}
+
+std::string formatRounded(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
 }
 
 void writeCsvTable(const CsvTable& table, const std::filesystem::path& path) {

@@ -16,15 +16,14 @@
 #include "foothold/experiments/parallel_trials.hpp"
 #include "foothold/learning/cross_validation.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
+#include "json_fields.hpp"
 
 namespace foothold {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-nlohmann::json numberOrNull(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
+using experiments_detail::numberOrNull;
 
 ConditionSummary summarise(const EvaluationCondition& condition, std::vector<EvaluationRun> runs) {
   ConditionSummary s;

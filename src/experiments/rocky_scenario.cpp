@@ -14,13 +14,12 @@
 #include "foothold/experiments/parallel_trials.hpp"
 #include "foothold/grid/map_io.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
+#include "json_fields.hpp"
 
 namespace foothold {
 namespace {
 
-nlohmann::json numberOrNull(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
+using experiments_detail::numberOrNull;
 
 double highestFoothold(const WalkResult& r) {
   double highest = 0.0;

@@ -595,17 +595,6 @@ WalkResult runWalk(const WalkSetup& setup) {
 
 namespace {
 
-// Numbers in CSV: shortest round-trip form; NaN as "nan".
-void writeNumber(std::ostream& out, double v) {
-  if (std::isnan(v)) {
-    out << "nan";
-  } else {
-    char buffer[32];
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-    out.write(buffer, end - buffer);
-  }
-}
-
 std::string endReason(const WalkResult& r) {
   if (r.completed) return "completed";
   if (r.timed_out) return "timed out";
@@ -625,16 +614,16 @@ void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
     }
     out << '\n';
     for (const TrajectorySample& s : r.trajectory) {
-      writeNumber(out, s.time);
+      out << formatNumber(s.time);
       for (double v : {s.position.x(), s.position.y(), s.position.z(), s.roll, s.pitch, s.yaw}) {
         out << ',';
-        writeNumber(out, v);
+        out << formatNumber(v);
       }
       for (int l = 0; l < kLegCount; ++l) {
         const auto ls = static_cast<std::size_t>(l);
         for (int k = 0; k < 3; ++k) {
           out << ',';
-          writeNumber(out, s.feet[ls][k]);
+          out << formatNumber(s.feet[ls][k]);
         }
         out << ',' << (s.contact[ls] ? 1 : 0);
       }
@@ -649,14 +638,14 @@ void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
       for (double v : {s.start_time, s.end_time, s.coefficients.k1, s.coefficients.k2,
                        s.coefficients.k3, s.coefficients.k4, s.q}) {
         out << ',';
-        writeNumber(out, v);
+        out << formatNumber(v);
       }
       out << ',' << (s.searched ? 1 : 0) << ',' << (s.achievable ? 1 : 0) << ','
           << (s.ground_contact ? 1 : 0);
       for (double v : {s.target.x(), s.target.y(), s.target.z(), s.slip_distance,
                        s.sliding_distance, s.intended_motion, s.slip}) {
         out << ',';
-        writeNumber(out, v);
+        out << formatNumber(v);
       }
       out << '\n';
     }

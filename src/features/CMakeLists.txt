@@ -1,5 +1,5 @@
 foothold_add_module(features
-  SOURCES terrain_coefficients.cpp terrain_descriptors.cpp
+  SOURCES feature_table.cpp terrain_coefficients.cpp terrain_descriptors.cpp
   DEPENDS foothold::grid Eigen3::Eigen)
 # The per-cell loops are written branch-free so that the compiler can
 # vectorise them; GCC does so only when std::sqrt need not set errno and

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "foothold/core/atomic_file.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 
 namespace foothold {
@@ -33,14 +34,6 @@ std::string lowerExtension(const std::filesystem::path& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
-}
-
-std::string formatNumber(double value) {
-  if (std::isnan(value)) return "nan";
-  char buffer[64];
-  // Shortest representation that reads back to the same double.
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
 }
 
 /// What a sidecar may say; fields absent from the file stay empty.

@@ -8,5 +8,6 @@ foothold_add_module(mapping
     straight_scan.cpp
     mapping_config.cpp
     online_terrain_map.cpp
+    scan_summary.cpp
   DEPENDS foothold::grid Eigen3::Eigen
-  PRIVATE_DEPENDS yaml-cpp)
+  PRIVATE_DEPENDS yaml-cpp nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 
 namespace foothold {
@@ -25,10 +26,6 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw InputError("elevation map: " + what);
 }
 
-std::string number(double value) {
-  return std::to_string(value);
-}
-
 std::int64_t floorMod(std::int64_t value, int modulus) noexcept {
   const std::int64_t r = value % modulus;
   return r < 0 ? r + modulus : r;
@@ -42,32 +39,34 @@ int cellsAlong(double length, double resolution) {
 
 void ElevationMapParams::validate() const {
   require(size.allFinite() && size.x() > 0.0 && size.y() > 0.0,
-          "size must be two positive lengths in metres, got [" + number(size.x()) + ", " +
-              number(size.y()) + "]");
+          "size must be two positive lengths in metres, got [" + formatNumber(size.x()) + ", " +
+              formatNumber(size.y()) + "]");
   require(std::isfinite(resolution) && resolution > 0.0,
-          "resolution must be a positive number of metres, got " + number(resolution));
+          "resolution must be a positive number of metres, got " + formatNumber(resolution));
   require(size.maxCoeff() / resolution < kMaxLatticeIndex, "size / resolution is too large");
   const auto cells = static_cast<double>(rows()) * static_cast<double>(cols());
-  require(cells <= static_cast<double>(kMaxGridCells), "size / resolution gives " + number(cells) +
-                                                           " cells, more than the limit of " +
-                                                           std::to_string(kMaxGridCells));
+  require(cells <= static_cast<double>(kMaxGridCells),
+          "size / resolution gives " + formatNumber(cells) + " cells, more than the limit of " +
+              std::to_string(kMaxGridCells));
   require(max_certainty >= 1 && max_certainty <= 255,
           "max_certainty must lie in [1, 255], got " + std::to_string(max_certainty));
   sensor_noise.validate();
   require(std::isfinite(pose_sigma_position) && pose_sigma_position >= 0.0,
-          "pose_sigma_position must be a finite number >= 0 m, got " + number(pose_sigma_position));
-  require(std::isfinite(pose_sigma_angle) && pose_sigma_angle >= 0.0,
-          "pose_sigma_angle must be a finite number >= 0 rad, got " + number(pose_sigma_angle));
+          "pose_sigma_position must be a finite number >= 0 m, got " +
+              formatNumber(pose_sigma_position));
+  require(
+      std::isfinite(pose_sigma_angle) && pose_sigma_angle >= 0.0,
+      "pose_sigma_angle must be a finite number >= 0 rad, got " + formatNumber(pose_sigma_angle));
   require(std::isfinite(gate_sigmas) && gate_sigmas > 0.0,
-          "gate_sigmas must be a positive number, got " + number(gate_sigmas));
+          "gate_sigmas must be a positive number, got " + formatNumber(gate_sigmas));
   require(std::isfinite(gate_margin) && gate_margin >= 0.0,
-          "gate_margin must be a finite number >= 0 m, got " + number(gate_margin));
+          "gate_margin must be a finite number >= 0 m, got " + formatNumber(gate_margin));
   require(
       artifact_max_certainty >= 1 && artifact_max_certainty <= 255,
       "artifact_max_certainty must lie in [1, 255], got " + std::to_string(artifact_max_certainty));
-  require(
-      std::isfinite(artifact_threshold) && artifact_threshold > 0.0,
-      "artifact_threshold must be a positive number of metres, got " + number(artifact_threshold));
+  require(std::isfinite(artifact_threshold) && artifact_threshold > 0.0,
+          "artifact_threshold must be a positive number of metres, got " +
+              formatNumber(artifact_threshold));
   require(neighbourhood_radius >= 1 && neighbourhood_radius <= kMaxNeighbourhoodRadius,
           "neighbourhood_radius must be 1 (3x3) or 2 (5x5), got " +
               std::to_string(neighbourhood_radius));
@@ -75,8 +74,9 @@ void ElevationMapParams::validate() const {
   require(median_min_neighbours >= 1 && median_min_neighbours <= neighbours,
           "median_min_neighbours must lie in [1, " + std::to_string(neighbours) + "], got " +
               std::to_string(median_min_neighbours));
-  require(!std::isnan(fill_max_spread) && fill_max_spread > 0.0,
-          "fill_max_spread must be a positive number of metres, got " + number(fill_max_spread));
+  require(
+      !std::isnan(fill_max_spread) && fill_max_spread > 0.0,
+      "fill_max_spread must be a positive number of metres, got " + formatNumber(fill_max_spread));
   require(fill_min_neighbours >= 1 && fill_min_neighbours <= neighbours,
           "fill_min_neighbours must lie in [1, " + std::to_string(neighbours) + "], got " +
               std::to_string(fill_min_neighbours));

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "foothold/core/angles.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 
 namespace foothold {
@@ -16,10 +18,6 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw InputError("structured-light sensor: " + what);
 }
 
-std::string number(double value) {
-  return std::to_string(value);
-}
-
 }  // namespace
 
 void StructuredLightSensorParams::validate() const {
@@ -30,27 +28,29 @@ void StructuredLightSensorParams::validate() const {
           "projector.roll_deg, pitch_deg and yaw_deg must be finite");
   require(std::isfinite(fan_angle) && fan_angle > 0.0 && fan_angle < std::numbers::pi,
           "projector.fan_angle_deg must lie in (0, 180), got " +
-              number(fan_angle * 180.0 / std::numbers::pi));
+              formatRounded(fan_angle * kDegreesPerRadian));
   require(points_per_stripe >= 1 && points_per_stripe <= kMaxPointsPerStripe,
           "projector.points_per_stripe must lie in [1, " + std::to_string(kMaxPointsPerStripe) +
               "], got " + std::to_string(points_per_stripe));
-  require(
-      std::isfinite(frame_rate) && frame_rate > 0.0 && frame_rate <= kMaxFrameRate,
-      "frame_rate must lie in (0, " + number(kMaxFrameRate) + "] Hz, got " + number(frame_rate));
+  require(std::isfinite(frame_rate) && frame_rate > 0.0 && frame_rate <= kMaxFrameRate,
+          "frame_rate must lie in (0, " + formatNumber(kMaxFrameRate) + "] Hz, got " +
+              formatNumber(frame_rate));
   require(std::isfinite(max_range) && max_range > 0.0,
-          "max_range must be a positive number of metres, got " + number(max_range));
+          "max_range must be a positive number of metres, got " + formatNumber(max_range));
   noise.validate();
-  require(
-      std::isfinite(artifact_probability) && artifact_probability >= 0.0 &&
-          artifact_probability <= 1.0,
-      "artifacts.probability_per_frame must lie in [0, 1], got " + number(artifact_probability));
+  require(std::isfinite(artifact_probability) && artifact_probability >= 0.0 &&
+              artifact_probability <= 1.0,
+          "artifacts.probability_per_frame must lie in [0, 1], got " +
+              formatNumber(artifact_probability));
   require(std::isfinite(artifact_magnitude) && artifact_magnitude >= 0.0,
-          "artifacts.magnitude must be a finite number >= 0 m, got " + number(artifact_magnitude));
+          "artifacts.magnitude must be a finite number >= 0 m, got " +
+              formatNumber(artifact_magnitude));
   require(artifact_max_points >= 1 && artifact_max_points <= kMaxPointsPerStripe,
           "artifacts.max_points must lie in [1, " + std::to_string(kMaxPointsPerStripe) +
               "], got " + std::to_string(artifact_max_points));
   require(std::isfinite(occlusion_tolerance) && occlusion_tolerance >= 0.0,
-          "occlusion_tolerance must be a finite number >= 0 m, got " + number(occlusion_tolerance));
+          "occlusion_tolerance must be a finite number >= 0 m, got " +
+              formatNumber(occlusion_tolerance));
 }
 
 Eigen::Isometry3d StructuredLightSensorParams::projectorInTrunk() const {

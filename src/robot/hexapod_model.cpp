@@ -7,17 +7,12 @@
 #include <utility>
 
 #include "foothold/core/angles.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/leg_kinematics.hpp"
 
 namespace foothold {
 namespace {
-
-std::string formatNumber(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
-  return buffer;
-}
 
 [[noreturn]] void fail(const std::string& key, const std::string& what) {
   throw InputError(key + ": " + what);
@@ -40,14 +35,14 @@ void validateLimits(const std::string& key, const JointLimits& limits) {
     fail(key, "limits must be finite numbers");
   }
   if (!(limits.min < limits.max)) {
-    fail(key, "inverted joint limits: min (" + formatNumber(limits.min * kDegreesPerRadian) +
-                  " deg) must be less than max (" + formatNumber(limits.max * kDegreesPerRadian) +
+    fail(key, "inverted joint limits: min (" + formatRounded(limits.min * kDegreesPerRadian) +
+                  " deg) must be less than max (" + formatRounded(limits.max * kDegreesPerRadian) +
                   " deg)");
   }
   if (limits.min < -std::numbers::pi || limits.max > std::numbers::pi) {
     fail(key, "limits must lie within [-180, 180] deg, got [" +
-                  formatNumber(limits.min * kDegreesPerRadian) + ", " +
-                  formatNumber(limits.max * kDegreesPerRadian) + "]");
+                  formatRounded(limits.min * kDegreesPerRadian) + ", " +
+                  formatRounded(limits.max * kDegreesPerRadian) + "]");
   }
 }
 

@@ -9,8 +9,6 @@
 namespace foothold {
 namespace {
 
-using terrain_detail::formatNumber;
-
 constexpr double kMaxInclination = 1.2;  // [rad]: tan stays below 2.6
 
 }  // namespace

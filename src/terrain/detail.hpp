@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 
+#include "foothold/core/csv_table.hpp"
 #include "foothold/grid/grid.hpp"
 
 namespace foothold::terrain_detail {
@@ -32,17 +33,6 @@ inline double uniform(std::mt19937_64& rng, double low, double high) {
 inline int uniformInt(std::mt19937_64& rng, int low, int high) {
   const double span = static_cast<double>(high) - low + 1.0;
   return std::min(high, low + static_cast<int>(uniform01(rng) * span));
-}
-
-/// Shortest decimal form that reads back as `value`, so an error message shows
-/// what the user typed.
-inline std::string formatNumber(double value) {
-  char buffer[32];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
 }
 
 /// Calls visit(row, col, rho2) for every cell whose centre lies strictly

@@ -11,8 +11,6 @@
 namespace foothold {
 namespace {
 
-using terrain_detail::formatNumber;
-
 // Points this close to a step edge or pit rim count as beyond / inside it, so
 // that cells exactly on the line (the grid-aligned default cases) do not flip
 // with the last bit of a cosine.

@@ -14,7 +14,6 @@
 namespace foothold {
 namespace {
 
-using terrain_detail::formatNumber;
 using terrain_detail::uniform;
 
 constexpr int kPlacementAttempts = 1000;

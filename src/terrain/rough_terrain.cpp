@@ -13,7 +13,6 @@
 namespace foothold {
 namespace {
 
-using terrain_detail::formatNumber;
 using terrain_detail::uniform01;
 
 // One octave: lattice values and the map from grid coordinates to lattice

@@ -13,7 +13,6 @@
 namespace foothold {
 namespace {
 
-using terrain_detail::formatNumber;
 using terrain_detail::uniform;
 
 constexpr int kMaxRocks = 1000000;

@@ -11,8 +11,6 @@
 namespace foothold {
 namespace {
 
-using terrain_detail::formatNumber;
-
 constexpr double kRiserTolerance = 1e-9;  // [m]
 
 }  // namespace

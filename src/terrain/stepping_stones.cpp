@@ -11,7 +11,6 @@
 namespace foothold {
 namespace {
 
-using terrain_detail::formatNumber;
 using terrain_detail::uniform;
 
 void requireLength(double value, double high, const char* what) {

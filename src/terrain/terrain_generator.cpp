@@ -13,8 +13,6 @@
 namespace foothold {
 namespace {
 
-using terrain_detail::formatNumber;
-
 // Number of cell centres spanning `length` at `resolution`, checked in double
 // so an absurd request cannot overflow an int.
 double samplesAlong(double length, double resolution, const char* axis) {

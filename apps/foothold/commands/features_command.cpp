@@ -20,7 +20,9 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/core/atomic_file.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/features/feature_table.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
 #include "foothold/features/terrain_descriptors.hpp"
 #include "foothold/grid/map_io.hpp"
@@ -41,39 +43,11 @@ struct FeaturesOptions {
   CLI::Option* origin_option = nullptr;
 };
 
-/// Shortest text that reads back to the same double; `nan` for NaN.
-void appendNumber(std::string& line, double value) {
-  if (std::isnan(value)) {
-    line += "nan";
-    return;
-  }
-  std::array<char, 32> buffer;
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  line.append(buffer.data(), result.ptr);
+/// "min …, max …" of a column, or "none defined".
+std::string rangeText(const ValueRange& r, int decimals) {
+  if (r.defined == 0) return "none defined";
+  return fmt::format("min {:.{}f}, max {:.{}f}", r.low, decimals, r.high, decimals);
 }
-
-void appendInteger(std::string& line, int value) {
-  std::array<char, 16> buffer;
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  line.append(buffer.data(), result.ptr);
-}
-
-/// Smallest and largest defined (non-NaN) value seen.
-struct Range {
-  double low = std::numeric_limits<double>::infinity();
-  double high = -std::numeric_limits<double>::infinity();
-  std::size_t defined = 0;
-  void add(double v) {
-    if (std::isnan(v)) return;
-    low = std::min(low, v);
-    high = std::max(high, v);
-    ++defined;
-  }
-  [[nodiscard]] std::string text(int decimals) const {
-    if (defined == 0) return "none defined";
-    return fmt::format("min {:.{}f}, max {:.{}f}", low, decimals, high, decimals);
-  }
-};
 
 void runFeatures(const FeaturesOptions& o) {
   MapLoadOptions load;
@@ -119,54 +93,10 @@ void runFeatures(const FeaturesOptions& o) {
                          descriptors);
   }
 
+  const FeatureTableStats stats =
+      writeFeatureTable(o.out, map, k, o.descriptors ? &descriptors : nullptr);
   const GridGeometry& g = map.geometry();
-  std::array<Range, 4> ranges;
-  std::size_t all_defined = 0;
-  writeFileAtomically(o.out, [&](std::ostream& os) {
-    std::string text = "i,j,x,y,z,K1,K2,K3,K4";
-    if (o.descriptors) {
-      for (std::string_view name : descriptorNames()) {
-        text += ',';
-        text += name;
-      }
-    }
-    text += '\n';
-    constexpr std::size_t kFlushBytes = 1 << 20;
-    for (int i = 0; i < g.rows; ++i) {
-      for (int j = 0; j < g.cols; ++j) {
-        const Eigen::Vector2d centre = cellCentre(g, {i, j});
-        const std::array<double, 4> values = {k.k1(i, j), k.k2(i, j), k.k3(i, j), k.k4(i, j)};
-        appendInteger(text, i);
-        text += ',';
-        appendInteger(text, j);
-        for (double v : {centre.x(), centre.y(), map(i, j)}) {
-          text += ',';
-          appendNumber(text, v);
-        }
-        bool defined = true;
-        for (std::size_t n = 0; n < values.size(); ++n) {
-          text += ',';
-          appendNumber(text, values[n]);
-          ranges[n].add(values[n]);
-          defined = defined && !std::isnan(values[n]);
-        }
-        if (o.descriptors) {
-          for (std::size_t d = 0; d < kDescriptorCount; ++d) {
-            text += ',';
-            appendNumber(text, descriptors.at(static_cast<Descriptor>(d), i, j));
-          }
-        }
-        text += '\n';
-        if (defined) ++all_defined;
-        if (text.size() > kFlushBytes) {
-          os << text;
-          text.clear();
-        }
-      }
-    }
-    os << text;
-  });
-
+  const auto& ranges = stats.coefficients;
   std::cout << fmt::format(
       "features: {} x {} cells (rows x cols, {} in all), {} with K1..K4 all defined\n"
       "  foot direction ({}, {}, {}), nominal foothold ({}, {}) m\n"
@@ -175,9 +105,9 @@ void runFeatures(const FeaturesOptions& o) {
       "  K3 [rad]: {}\n"
       "  K4 [m]:   {}\n"
       "-> {}\n",
-      g.rows, g.cols, g.cellCount(), all_defined, foot_direction.x(), foot_direction.y(),
-      foot_direction.z(), nominal.x(), nominal.y(), ranges[0].text(6), ranges[1].text(6),
-      ranges[2].text(4), ranges[3].text(4), o.out);
+      g.rows, g.cols, g.cellCount(), stats.all_defined, foot_direction.x(), foot_direction.y(),
+      foot_direction.z(), nominal.x(), nominal.y(), rangeText(ranges[0], 6),
+      rangeText(ranges[1], 6), rangeText(ranges[2], 4), rangeText(ranges[3], 4), o.out);
 }
 
 }  // namespace

@@ -12,15 +12,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "foothold/core/atomic_file.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/grid/map_io.hpp"
 #include "foothold/mapping/mapping_config.hpp"
+#include "foothold/mapping/scan_summary.hpp"
 #include "foothold/mapping/straight_scan.hpp"
 
 namespace foothold::cli {
@@ -53,11 +52,6 @@ std::filesystem::path withSuffix(const std::filesystem::path& path, const std::s
   std::filesystem::path result = path;
   result.replace_filename(path.stem().string() + suffix + extension);
   return result;
-}
-
-// JSON has no NaN: an undefined statistic is written as null.
-nlohmann::json number(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
 void runScan(const ScanOptions& o) {
@@ -107,37 +101,8 @@ void runScan(const ScanOptions& o) {
   saveHeightGrid(result.map.height, out);
   saveHeightGrid(certainty, certainty_path);
 
-  nlohmann::json summary = {
-      {"terrain", o.terrain},
-      {"filter", std::string(mapFilterName(map_params.filter))},
-      {"seed", o.seed},
-      {"sensor_config",
-       o.sensor_config.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.sensor_config)},
-      {"map_config", o.map_config.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.map_config)},
-      {"start", {scan.start.x(), scan.start.y()}},
-      {"end", {scan.end.x(), scan.end.y()}},
-      {"trunk_height_m", scan.trunk_height},
-      {"speed_m_per_s", scan.speed},
-      {"frame_rate_hz", sensor_params.frame_rate},
-      {"rms_error_m", number(s.errors.rms_error)},
-      {"max_error_m", number(s.errors.max_error)},
-      {"p95_error_m", number(s.errors.p95_error)},
-      {"mean_error_m", number(s.errors.mean_error)},
-      {"known_fraction", number(s.known_fraction)},
-      {"known_cells", s.known_cells},
-      {"swept_cells", s.swept_cells},
-      {"artifacts_injected", s.artifacts_injected},
-      {"artifact_cells", s.artifact_cells},
-      {"artifacts_surviving", s.artifacts_surviving},
-      {"artifacts_surviving_unswept", s.artifacts_surviving_unswept},
-      {"artifact_tolerance_m", scan.artifact_tolerance},
-      {"artifacts_corrected", s.artifacts_corrected},
-      {"holes_filled", s.holes_filled},
-      {"frames", s.frames},
-      {"points", s.points},
-      {"occluded_points", s.occluded},
-  };
-  writeFileAtomically(summary_path, summary.dump(2) + "\n");
+  writeStraightScanSummary(summary_path, {o.terrain, o.sensor_config, o.map_config}, sensor_params,
+                           map_params, scan, s);
 
   std::cout << fmt::format(
       "scan ({} filter, seed {}): {} frames, {} points, {} occluded; known {:.1f} % of {} swept "

@@ -48,8 +48,19 @@ struct CsvTable {
 [[nodiscard]] std::optional<double> parseNumber(std::string_view field) noexcept;
 
 /// Formats a double so that parseNumber gives back the same bits (shortest
-/// round-trip form; "nan", "inf", "-inf" for the non-finite values).
+/// round-trip form; "nan", "inf", "-inf" for the non-finite values). Every
+/// number foothold writes to a CSV file or shows in a message goes through
+/// it, so a user sees exactly the value that was read or used.
 [[nodiscard]] std::string formatNumber(double value);
+
+/// formatNumber(value) appended to `text`, without a temporary string (for
+/// large tables).
+void appendNumber(std::string& text, double value);
+
+/// Six significant digits ("%.6g"): for a message that shows a value the
+/// user did not type as such, e.g. a limit read in degrees and checked in
+/// radians, where the round trip leaves 29.999999999999996 for 30.
+[[nodiscard]] std::string formatRounded(double value);
 
 /// Writes `table` (header + rows) to `path` atomically.
 void writeCsvTable(const CsvTable& table, const std::filesystem::path& path);
