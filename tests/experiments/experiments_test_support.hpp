@@ -16,24 +16,14 @@
 
 #include "foothold/experiments/collection_protocol.hpp"
 #include "support/cli_runner.hpp"
+#include "support/scratch_directory.hpp"
 
 namespace foothold::testing_support {
 
 namespace fs = std::filesystem;
 
-/// A fresh directory named after the running test, removed afterwards.
-class ScratchDirectory : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("foothold_exp_" + std::to_string(::getpid()) + "_" +
-                                        info->test_suite_name() + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+/// A fresh directory named after the running test, removed afterwards (`dir_`).
+using ScratchDirectory = test_support::ScratchTest;
 
 inline std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -14,6 +14,7 @@
 #include "foothold/grid/map_io.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 #include "support/cli_runner.hpp"
+#include "support/scratch_directory.hpp"
 
 namespace foothold {
 namespace {
@@ -23,18 +24,7 @@ namespace fs = std::filesystem;
 using RunResult = test_support::CliResult;
 using test_support::runCli;
 
-class WalkCommand : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("foothold_walk_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class WalkCommand : public test_support::ScratchTest {};
 
 TEST_F(WalkCommand, WalksAGeneratedTerrainAndWritesItsResults) {
   const fs::path out = dir_ / "run";

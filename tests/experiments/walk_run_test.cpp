@@ -21,6 +21,7 @@
 #include "foothold/sim/simulation_yaml.hpp"
 #include "foothold/terrain/rough_terrain.hpp"
 #include "foothold/terrain/terrain_family.hpp"
+#include "support/scratch_directory.hpp"
 
 namespace foothold {
 namespace {
@@ -100,9 +101,8 @@ TEST(WalkRunTest, WalksHalfAMetreStraightOnFlatGroundWithoutFallingOrSlipping) {
 TEST(WalkRunTest, WritesTheResultFiles) {
   const WalkSetup setup = setupFor(plane(0.8), "forward 0.08");
   const WalkResult result = runWalk(setup);
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / "foothold_walk_files";
-  std::filesystem::create_directories(dir);
+  const test_support::ScratchDirectory scratch;
+  const std::filesystem::path& dir = scratch.path();
   writeWalkResults(result, setup, dir);
   std::ifstream summary_file(dir / "summary.json");
   const nlohmann::json j = nlohmann::json::parse(summary_file);
@@ -254,9 +254,8 @@ TEST(WalkRunTest, ATiltedStanceIsATipOverInTheSummary) {
   EXPECT_EQ(r.fall_cause.kind, FallCauseKind::kTipOver);
   EXPECT_EQ(r.fall_cause.body_part, "trunk");
   EXPECT_EQ(r.fall_cause.leg, -1);
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / "foothold_walk_tip_over";
-  std::filesystem::create_directories(dir);
+  const test_support::ScratchDirectory scratch;
+  const std::filesystem::path& dir = scratch.path();
   writeWalkResults(r, setup, dir);
   std::ifstream summary_file(dir / "summary.json");
   const nlohmann::json j = nlohmann::json::parse(summary_file);

@@ -14,23 +14,15 @@
 
 #include "foothold/features/terrain_coefficients.hpp"
 #include "foothold/features/terrain_descriptors.hpp"
+#include "support/scratch_directory.hpp"
 
 namespace foothold {
 namespace {
 
 namespace fs = std::filesystem;
 
-class FeaturesCommandTest : public ::testing::Test {
+class FeaturesCommandTest : public test_support::ScratchTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("foothold_features_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   fs::path write(const std::string& name, const std::string& content) const {
     const fs::path p = dir_ / name;
     std::ofstream(p, std::ios::binary) << content;
@@ -49,8 +41,6 @@ class FeaturesCommandTest : public ::testing::Test {
     output = text.str();
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
-
-  fs::path dir_;
 };
 
 // A 5 × 6 map: a tilted plane with a bump and one unknown cell.

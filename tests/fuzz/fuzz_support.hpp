@@ -34,14 +34,20 @@ void expectReturnOrInputError(Read&& read) {
 /// A file of this process under the temporary directory, rewritten per input
 /// (readers that take a path: the map loaders read the extension and the
 /// sidecar beside it).
+/// The directory goes when the fuzzer exits normally (libFuzzer has no
+/// tear-down hook; a static's destructor runs at exit).
 inline std::filesystem::path scratchFile(const std::string& name) {
-  static const std::filesystem::path dir = [] {
-    std::filesystem::path d =
+  struct ScratchDirectory {
+    std::filesystem::path path =
         std::filesystem::temp_directory_path() / ("foothold-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir / name;
+    ScratchDirectory() { std::filesystem::create_directories(path); }
+    ~ScratchDirectory() {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+  };
+  static const ScratchDirectory dir;
+  return dir.path / name;
 }
 
 inline void writeFile(const std::filesystem::path& path, std::string_view bytes) {

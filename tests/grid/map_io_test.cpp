@@ -9,6 +9,7 @@
 #include <string>
 
 #include "foothold/core/error.hpp"
+#include "support/scratch_directory.hpp"
 
 namespace foothold {
 namespace {
@@ -16,17 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 constexpr unsigned kSeed = 7;
 
-class MapIoTest : public ::testing::Test {
+class MapIoTest : public test_support::ScratchTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("foothold_map_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   fs::path write(const std::string& name, const std::string& content) {
     const fs::path p = dir_ / name;
     std::ofstream(p, std::ios::binary) << content;
@@ -57,8 +49,6 @@ class MapIoTest : public ::testing::Test {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   }
-
-  fs::path dir_;
 };
 
 TEST_F(MapIoTest, CsvRoundTripIsExact) {

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "foothold/core/error.hpp"
+#include "support/scratch_directory.hpp"
 
 namespace foothold::testing {
 
@@ -28,39 +29,7 @@ inline std::string errorOf(const std::function<void()>& f) {
   return "(no InputError)";
 }
 
-/// A fresh directory under the system temp dir, removed at destruction.
-class ScratchDirectory {
- public:
-  ScratchDirectory() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    // Built by appending: GCC 12 warns falsely (-Wrestrict) on "x" + std::string.
-    std::string name = "foothold-";
-    if (info != nullptr) {
-      name.append(info->test_suite_name()).append("-").append(info->name());
-    }
-    name.append("-").append(std::to_string(::getpid()));
-    for (char& c : name) {
-      if (c == '/') c = '_';
-    }
-    path_ = std::filesystem::temp_directory_path() / name;
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchDirectory(const ScratchDirectory&) = delete;
-  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-
-  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
-  [[nodiscard]] std::filesystem::path operator/(const std::string& name) const {
-    return path_ / name;
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using test_support::ScratchDirectory;
 
 inline std::string readText(const std::filesystem::path& path) {
   std::ifstream file(path);

@@ -15,6 +15,7 @@
 #include "foothold/grid/map_io.hpp"
 #include "mapping/test_terrains.hpp"
 #include "support/cli_runner.hpp"
+#include "support/scratch_directory.hpp"
 
 namespace foothold {
 namespace {
@@ -31,28 +32,22 @@ std::string readText(const fs::path& path) {
   return text.str();
 }
 
-class ScanCommand : public ::testing::Test {
+class ScanCommand : public test_support::ScratchTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("foothold_scan_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchTest::SetUp();
     // 0.6 m × 0.3 m of flat ground at 5 mm with a 3 cm box, origin (1, 2).
     terrain_ = test::planeTerrain(61, 120, 0.005, 0.0, 0.0, 0.0, Eigen::Vector2d(1.0, 2.0));
     test::addBox(terrain_, 1.4475, 1.5025, 2.0975, 2.2025, 0.03);
     terrain_path_ = dir_ / "box.csv";
     saveHeightGrid(terrain_, terrain_path_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::string scanArguments(const fs::path& out, const std::string& extra = "") const {
     return "scan --terrain " + terrain_path_.string() + " --speed 0.1 --out " + out.string() + " " +
            extra;
   }
 
-  fs::path dir_;
   fs::path terrain_path_;
   HeightGrid terrain_;
 };

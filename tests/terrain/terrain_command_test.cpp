@@ -15,6 +15,7 @@
 #include "foothold/terrain/terrain_family.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 #include "support/cli_runner.hpp"
+#include "support/scratch_directory.hpp"
 
 namespace foothold {
 namespace {
@@ -24,18 +25,7 @@ namespace fs = std::filesystem;
 using RunResult = test_support::CliResult;
 using test_support::runCli;
 
-class TerrainCommand : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("foothold_terrain_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class TerrainCommand : public test_support::ScratchTest {};
 
 TEST_F(TerrainCommand, WritesACsvMapWithSidecarEqualToTheLibrarysGrid) {
   const fs::path out = dir_ / "hill.csv";

@@ -17,6 +17,7 @@
 #include "foothold/experiments/walk_run.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 #include "foothold/viewer/scene_renderer.hpp"
+#include "support/scratch_directory.hpp"
 
 namespace foothold {
 namespace {
@@ -90,16 +91,8 @@ void expectPoseNear(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   EXPECT_LT((a.linear() - b.linear()).norm(), 10 * kFloatTolerance);
 }
 
-class RecordingFile : public ::testing::Test {
+class RecordingFile : public test_support::ScratchTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("foothold_recording_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   void writeBytes(const fs::path& path, const std::string& bytes) const {
     std::ofstream out(path, std::ios::binary);
     out << bytes;
@@ -115,7 +108,6 @@ class RecordingFile : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
 };
 
 TEST_F(RecordingFile, RoundTripKeepsEveryField) {
