@@ -18,44 +18,7 @@ extern "C" void raiseInterruptFlag(int /*signal*/) {
   g_interrupt_flag.store(true);
 }
 
-std::vector<double> parseNumbers(const std::string& text, std::size_t expected,
-                                 const std::string& option) {
-  std::vector<double> values;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    std::size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used])))
-      ++used;
-    if (used == 0 || used != item.size() || !std::isfinite(value)) {
-      throw InputError(option + ": '" + item + "' is not a finite number (in '" + text + "')");
-    }
-    values.push_back(value);
-  }
-  if (values.size() != expected) {
-    throw InputError(option + ": expected " + std::to_string(expected) +
-                     " comma-separated numbers, got '" + text + "'");
-  }
-  return values;
-}
-
 }  // namespace
-
-Eigen::Vector2d parseVector2(const std::string& text, const std::string& option) {
-  const auto v = parseNumbers(text, 2, option);
-  return {v[0], v[1]};
-}
-
-Eigen::Vector3d parseVector3(const std::string& text, const std::string& option) {
-  const auto v = parseNumbers(text, 3, option);
-  return {v[0], v[1], v[2]};
-}
 
 CLI::Validator atLeast(long long minimum) {
   return CLI::Validator(

@@ -8,6 +8,8 @@
 #include <csignal>
 #include <string>
 
+#include "foothold/core/number_list.hpp"
+
 namespace foothold::cli {
 
 /// Exit codes of the tool: 0 success, 1 unexpected failure, 2 bad input
@@ -24,11 +26,8 @@ enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitSim
 /// Call after the options are declared, before parsing.
 void requireFiniteNumbers(CLI::App& app);
 
-/// Parses "x,y" (metres or whatever the option documents); throws InputError
-/// naming `option` on anything but two finite numbers.
-Eigen::Vector2d parseVector2(const std::string& text, const std::string& option);
-/// Parses "x,y,z"; throws InputError naming `option` otherwise.
-Eigen::Vector3d parseVector3(const std::string& text, const std::string& option);
+// "x,y" and "x,y,z" options: parseVector2 / parseVector3 of
+// foothold/core/number_list.hpp, with the option's name in the message.
 
 /// While alive, SIGINT and SIGTERM raise a flag instead of ending the
 /// process, so that a long command stops starting work, keeps what it has

@@ -10,7 +10,7 @@
 # recording is one of them too.
 find_package(ZLIB REQUIRED)
 set(fuzz_targets fuzz_map_csv fuzz_map_png fuzz_config_yaml fuzz_samples_csv fuzz_model_json
-    fuzz_walk_path fuzz_collection_files fuzz_recording)
+    fuzz_walk_path fuzz_collection_files fuzz_recording fuzz_option_values)
 set(fuzz_extra_sources_fuzz_config_yaml
     ${PROJECT_SOURCE_DIR}/src/sim/simulation_yaml.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/simulation_params.cpp)
@@ -22,7 +22,7 @@ foreach(target ${fuzz_targets})
   add_executable(${target} ${target}.cpp ${fuzz_extra_sources_${target}})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE foothold::grid foothold::robot foothold::mapping
-    foothold::learning foothold::control foothold_compile_options)
+    foothold::learning foothold::selection foothold::control foothold_compile_options)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   if(target STREQUAL "fuzz_recording")
     target_link_libraries(${target} PRIVATE ZLIB::ZLIB)
