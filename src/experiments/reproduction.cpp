@@ -145,6 +145,7 @@ void runRockyStage(ReproductionRun& run, const Plotter& plot) {
   try {
     RockyScenarioParams rocky_params = run.plan().rocky;
     rocky_params.record_scene = rocky_params.record_scene || bool(options.render_walk);
+    rocky_params.stop = options.stop;
     run.rocky = runRockyScenario(rocky_params, best.surface, best.variant.name, options.jobs);
   } catch (const SimulationError& e) {
     run.rocky_error = e.what();

@@ -72,6 +72,7 @@ RockyScenarioResult runRockyScenario(const RockyScenarioParams& params,
                                result.terrain.start_heading);
   base.seed = deriveSeed(params.seed, SeedStream::kScenarioRun, 0);
   base.record_scene = params.record_scene;
+  base.stop = params.stop;
   result.nominal.setup = base;
   result.nominal.setup.planner.kind = PlannerSpec::Kind::kNominal;
   result.learned.setup = std::move(base);
@@ -87,6 +88,9 @@ RockyScenarioResult runRockyScenario(const RockyScenarioParams& params,
     runs[k]->result = runWalk(runs[k]->setup);
     runs[k]->highest_foothold = highestFoothold(runs[k]->result);
   });
+  if (result.nominal.result.stopped || result.learned.result.stopped) {
+    throw InputError("rocky scenario interrupted by a signal; nothing written");
+  }
   return result;
 }
 

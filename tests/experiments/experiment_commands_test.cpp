@@ -202,5 +202,20 @@ TEST_F(ExperimentCommands, RockyScenarioWritesBothWalksAndItsNumbers) {
   }
 }
 
+TEST_F(ExperimentCommands, ASignalStopsTheRockyScenarioWithoutResults) {
+  // A long path, so that the walks are running when the signal comes; the
+  // surface is one of the fuzzers' seeds (a fitted K1,K2 surface).
+  const fs::path out = dir_ / "rocky";
+  const std::string surface =
+      std::string(FOOTHOLD_SOURCE_DIR) + "/tests/fuzz/corpus/fuzz_model_json/surface_k1k2.json";
+  const test_support::CliResult run = test_support::runCliAndTerminate(
+      "scenario rocky --path \"forward 3\" --surface " + surface + " --out " + out.string(),
+      out.string(), 0.5);
+  const std::string& output = run.output;
+  EXPECT_NE(output.find("rocky scenario interrupted by a signal"), std::string::npos) << output;
+  EXPECT_EQ(run.exit_code, 2) << output;
+  EXPECT_FALSE(fs::exists(out / "rocky.json"));
+  EXPECT_FALSE(fs::exists(out / "nominal" / "summary.json"));
+}
 }  // namespace
 }  // namespace foothold

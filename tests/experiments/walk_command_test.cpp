@@ -90,20 +90,11 @@ TEST_F(WalkCommand, WalksATerrainFileFromAGivenStart) {
 // at once, nothing is written, and the exit status says interrupted.
 TEST_F(WalkCommand, ASignalStopsALongWalkWithoutResults) {
   const fs::path out = dir_ / "run";
-  const std::string command = std::string("sh -c '") + FOOTHOLD_CLI_PATH +
-                              " walk --kind rough --seed 1 --path \"forward 3\" --out " +
-                              out.string() + " & p=$!; until [ -d " + out.string() +
-                              " ]; do sleep 0.05; done; sleep 0.3; kill -TERM $p; wait $p; "
-                              "echo exit=$?' 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  std::array<char, 512> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr)
-    output += buffer.data();
-  pclose(pipe);
+  const RunResult run = test_support::runCliAndTerminate(
+      "walk --kind rough --seed 1 --path \"forward 3\" --out " + out.string(), out.string(), 0.3);
+  const std::string& output = run.output;
   EXPECT_NE(output.find("walk: stopped by a signal"), std::string::npos) << output;
-  EXPECT_NE(output.find("exit=130"), std::string::npos) << output;
+  EXPECT_EQ(run.exit_code, 130) << output;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   EXPECT_FALSE(fs::exists(out / "stances.csv"));
 }

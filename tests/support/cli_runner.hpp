@@ -29,11 +29,8 @@ inline std::string renderEnvironment() {
          "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
 }
 
-/// Runs `<prefix> foothold <arguments>` through the shell (both as written;
-/// the prefix may set environment variables or name a wrapper such as
-/// xvfb-run).
-inline CliResult runCli(const std::string& arguments, const std::string& prefix = "") {
-  const std::string command = prefix + " " + FOOTHOLD_CLI_PATH + " " + arguments + " 2>&1";
+/// Runs a shell command line (append "2>&1" to capture standard error too).
+inline CliResult runShell(const std::string& command) {
   CliResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -44,6 +41,29 @@ inline CliResult runCli(const std::string& arguments, const std::string& prefix 
   const int status = pclose(pipe);
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   return result;
+}
+
+/// Runs `<prefix> foothold <arguments>` through the shell (both as written;
+/// the prefix may set environment variables or name a wrapper such as
+/// xvfb-run).
+inline CliResult runCli(const std::string& arguments, const std::string& prefix = "") {
+  return runShell(prefix + " " + FOOTHOLD_CLI_PATH + " " + arguments + " 2>&1");
+}
+
+/// Starts `foothold <arguments>` in the background, waits until `started`
+/// exists (the command's output directory, say), then `delay_s` more, sends
+/// it SIGTERM and waits for it: the exit code is the command's, the output
+/// is what it printed.
+inline CliResult runCliAndTerminate(const std::string& arguments, const std::string& started,
+                                    double delay_s) {
+  const std::string script = std::string(FOOTHOLD_CLI_PATH) + " " + arguments +
+                             " & p=$!; until [ -e '" + started + "' ]; do sleep 0.05; done; " +
+                             "sleep " + std::to_string(delay_s) +
+                             "; kill -TERM $p; wait $p; exit $?";
+  std::string quoted;  // the script as one single-quoted shell word
+  for (char c : script)
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return runShell("sh -c '" + quoted + "' 2>&1");
 }
 
 }  // namespace foothold::test_support

@@ -37,6 +37,7 @@ struct ScenarioOptions {
 };
 
 void runScenario(const ScenarioOptions& o) {
+  const InterruptFlag interrupt;  // SIGINT/SIGTERM: the collection and walks stop, exit 2
   const std::filesystem::path dir(o.out);
   createDirectories(dir, "--out");
   RockyScenarioParams params;
@@ -57,7 +58,7 @@ void runScenario(const ScenarioOptions& o) {
     protocol.seed = o.seed;
     const std::filesystem::path samples = dir / "samples-primitives.csv";
     (void)collectOrReuse(protocol, samples, o.jobs,
-                         ::isatty(::fileno(stderr)) != 0 ? &std::cerr : nullptr, nullptr);
+                         ::isatty(::fileno(stderr)) != 0 ? &std::cerr : nullptr, interrupt.flag());
     const SurfaceVariant variant = paperSurfaceVariants()[3];
     const LearnedSurface learned =
         learnSurface(variant, loadSampleSet(samples, variant.inputs), LearningParams{});
@@ -69,6 +70,7 @@ void runScenario(const ScenarioOptions& o) {
   }
 
   params.record_scene = true;  // for the 3-D pictures below
+  params.stop = interrupt.flag();
   const RockyScenarioResult r = runRockyScenario(params, surface, surface_name, o.jobs);
   writeRockyScenario(r, dir);
   const PlotToolStatus plots =

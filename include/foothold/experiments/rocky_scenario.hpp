@@ -11,6 +11,7 @@
 // trunk's path in the plane) and 10 (the orientation error over time).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -35,6 +36,10 @@ struct RockyScenarioParams {
   SelectorParams selector;                   ///< the learned run's selector
   /// Record both walks for the viewer (recording.bin.gz beside their CSVs).
   bool record_scene = false;
+  /// When raised (a signal), both walks end within their physics step and
+  /// runRockyScenario throws InputError: an interrupted scenario has no
+  /// result. Not owned; nullptr = never.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// One of the two runs.
