@@ -1,6 +1,6 @@
 // A robot program on the foothold library, without the simulator: the loop a
 // walking robot runs, with a stand-in robot behind the RobotSensors /
-// RobotCommand boundary (control/robot_io.hpp).
+// RobotCommand boundary (robot/robot_io.hpp).
 //
 //   sensor frame -> online terrain map <- foot contacts
 //                        |

@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "foothold/grid/grid.hpp"
+#include "foothold/selection/planner_spec.hpp"
 
 namespace foothold::python {
 
@@ -58,6 +59,9 @@ template <typename T>
 [[nodiscard]] Eigen::Vector3d toVector3(const py::handle& value, const char* what);
 /// The path of a str or os.PathLike.
 [[nodiscard]] std::string toPath(const py::handle& value);
+/// The planner a Python value names: a DecisionSurface or SlipModel object,
+/// or what `--planner` accepts (a name or a model file path).
+[[nodiscard]] PlannerSpec plannerSpec(const py::object& planner);
 
 void bindMap(py::module_& m);
 void bindTerrain(py::module_& m);

@@ -10,6 +10,7 @@
 #include "bindings.hpp"
 #include "foothold/control/standing_pose.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/experiments/walk_run.hpp"
 
 namespace foothold::python {
 namespace {
@@ -88,6 +89,21 @@ Eigen::Vector3d toVector3(const py::handle& value, const char* what) {
 
 std::string toPath(const py::handle& value) {
   return py::str(py::module_::import("os").attr("fspath")(value));
+}
+
+PlannerSpec plannerSpec(const py::object& planner) {
+  PlannerSpec spec;
+  if (py::isinstance<DecisionSurface>(planner)) {
+    spec.kind = PlannerSpec::Kind::kLearned;
+    spec.surface = planner.cast<std::shared_ptr<DecisionSurface>>();
+    return spec;
+  }
+  if (py::isinstance<SlipModel>(planner)) {
+    spec.kind = PlannerSpec::Kind::kLearned;
+    spec.model = planner.cast<std::shared_ptr<SlipModel>>();
+    return spec;
+  }
+  return parsePlannerSpec(toPath(planner));
 }
 
 }  // namespace foothold::python

@@ -116,35 +116,14 @@ SelectorParams selectorParams(int window, double k, double q_max, const Certaint
 std::unique_ptr<FootholdPlanner> makePlanner(const py::object& planner, int window, double k,
                                              double q_max, const CertaintyParams& certainty,
                                              std::uint64_t seed) {
-  const SelectorParams params = selectorParams(window, k, q_max, certainty);
-  if (py::isinstance<DecisionSurface>(planner)) {
-    return std::make_unique<FootholdSelector>(planner.cast<std::shared_ptr<DecisionSurface>>(),
-                                              params);
-  }
-  if (py::isinstance<SlipModel>(planner)) {
-    return std::make_unique<SlipModelSelector>(planner.cast<std::shared_ptr<SlipModel>>(), params);
-  }
-  const PlannerSpec spec = parsePlannerSpec(toPath(planner));
-  switch (spec.kind) {
-    case PlannerSpec::Kind::kNominal:
-      return std::make_unique<NominalPlanner>(window);
-    case PlannerSpec::Kind::kRandom: {
-      RandomPlannerParams p;
-      p.window = window;
-      p.certainty = certainty;
-      return std::make_unique<RandomPlanner>(p, seed);
-    }
-    case PlannerSpec::Kind::kHeuristic: {
-      HeuristicParams p;
-      p.window = window;
-      p.certainty = certainty;
-      return std::make_unique<HeuristicPlanner>(p);
-    }
-    case PlannerSpec::Kind::kLearned:
-      break;
-  }
-  if (spec.model) return std::make_unique<SlipModelSelector>(spec.model, params);
-  return std::make_unique<FootholdSelector>(spec.surface, params);
+  PlannerSpec spec = plannerSpec(planner);
+  spec.nominal_window = window;
+  spec.random.window = window;
+  spec.random.certainty = certainty;
+  spec.heuristic.window = window;
+  spec.heuristic.certainty = certainty;
+  spec.selector = selectorParams(window, k, q_max, certainty);
+  return foothold::makePlanner(spec, seed);
 }
 
 Choice choose(Selector& s, const Map& map, const py::object& nominal, const py::object& foot_dir,

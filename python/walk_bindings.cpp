@@ -80,21 +80,6 @@ std::string summaryJson(Walk& w) {
   return readTextFile(dir.path() / "summary.json", "walk summary");
 }
 
-PlannerSpec plannerSpec(const py::object& planner) {
-  PlannerSpec spec;
-  if (py::isinstance<DecisionSurface>(planner)) {
-    spec.kind = PlannerSpec::Kind::kLearned;
-    spec.surface = planner.cast<std::shared_ptr<DecisionSurface>>();
-    return spec;
-  }
-  if (py::isinstance<SlipModel>(planner)) {
-    spec.kind = PlannerSpec::Kind::kLearned;
-    spec.model = planner.cast<std::shared_ptr<SlipModel>>();
-    return spec;
-  }
-  return parsePlannerSpec(toPath(planner));
-}
-
 std::unique_ptr<Walk> walk(const py::object& terrain, const std::optional<std::string>& kind,
                            const std::optional<std::string>& family, std::uint64_t terrain_seed,
                            const py::object& planner, const std::optional<std::string>& path,
