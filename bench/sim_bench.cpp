@@ -10,6 +10,7 @@
 
 #include "foothold/experiments/walk_run.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
+#include "walk_bench_support.hpp"
 
 namespace {
 
@@ -31,14 +32,7 @@ void walk(benchmark::State& state, foothold::TerrainKind kind,
   setup.map_source = source;
   setup.record_trajectory = false;
   setup.seed = 1;
-  double simulated = 0.0;
-  for (auto _ : state) {
-    const foothold::WalkResult r = foothold::runWalk(setup);
-    benchmark::DoNotOptimize(r.mean_slip);
-    simulated += r.sim_time;
-  }
-  state.counters["rtf"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
-  state.counters["sim_s"] = simulated / static_cast<double>(state.iterations());
+  foothold::bench::timeWalks(state, setup);
 }
 
 // configs/simulation-quickstep.yaml with `iterations` and `relaxation`.

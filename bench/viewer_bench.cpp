@@ -19,6 +19,7 @@
 #include "foothold/viewer/offscreen_context.hpp"
 #include "foothold/viewer/offscreen_render.hpp"
 #include "foothold/viewer/scene_renderer.hpp"
+#include "walk_bench_support.hpp"
 
 namespace {
 
@@ -145,13 +146,7 @@ void walk(benchmark::State& state, bool record) {
   setup.seed = 1;
   setup.record_trajectory = false;
   setup.record_scene = record;
-  double simulated = 0.0;
-  for (auto _ : state) {
-    const foothold::WalkResult r = foothold::runWalk(setup);
-    benchmark::DoNotOptimize(r.mean_slip);
-    simulated += r.sim_time;
-  }
-  state.counters["rtf"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  foothold::bench::timeWalks(state, setup);
 }
 void BM_WalkWithoutRecording(benchmark::State& state) {
   walk(state, false);

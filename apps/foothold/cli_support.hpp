@@ -9,6 +9,7 @@
 #include <string>
 
 #include "foothold/core/number_list.hpp"
+#include "foothold/grid/grid.hpp"
 
 namespace foothold::cli {
 
@@ -25,6 +26,10 @@ enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitSim
 /// numbers beyond the double range (1e309) are bad input, whatever the option.
 /// Call after the options are declared, before parsing.
 void requireFiniteNumbers(CLI::App& app);
+
+/// The `--certainty` grid of `map`: read on the map's cells whatever its
+/// sidecar says; InputError when its cell counts differ from the map's.
+Grid<double> loadCertaintyGrid(const std::string& path, const HeightGrid& map);
 
 // "x,y" and "x,y,z" options: parseVector2 / parseVector3 of
 // foothold/core/number_list.hpp, with the option's name in the message.

@@ -54,14 +54,11 @@ BlockField generateBlockField(const GridGeometry& geometry, const BlockFieldPara
   BlockField field;
   field.heights = HeightGrid(geometry, 0.0);
 
-  const double margin = 0.5 * params.side_max;
-  const Eigen::Vector2d low = geometry.origin - Eigen::Vector2d::Constant(margin);
-  const Eigen::Vector2d high =
-      geometry.origin +
-      geometry.resolution * Eigen::Vector2d(geometry.cols - 1, geometry.rows - 1) +
-      Eigen::Vector2d::Constant(margin);
-  const auto target = static_cast<std::size_t>(
-      std::ceil(params.coverage * static_cast<double>(geometry.cellCount())));
+  const terrain_detail::ScatterArea area =
+      terrain_detail::scatterArea(geometry, 0.5 * params.side_max, params.coverage);
+  const Eigen::Vector2d& low = area.low;
+  const Eigen::Vector2d& high = area.high;
+  const std::size_t target = area.target_cells;
 
   std::mt19937_64 rng(seed);
   std::vector<unsigned char> covered(geometry.cellCount(), 0);

@@ -97,4 +97,24 @@ void forEachCellInRectangle(const GridGeometry& g, const Eigen::Vector2d& centre
   }
 }
 
+/// Where a scattering generator (blocks, rubble, pits) puts its feature
+/// centres, and how many cells the features must cover.
+struct ScatterArea {
+  Eigen::Vector2d low, high;  ///< corners of the centres' box [m]
+  std::size_t target_cells = 0;
+};
+
+/// The box of the map's cell centres widened by `margin` on every side, and
+/// ceil(coverage · cell count).
+inline ScatterArea scatterArea(const GridGeometry& geometry, double margin, double coverage) {
+  ScatterArea area;
+  area.low = geometry.origin - Eigen::Vector2d::Constant(margin);
+  area.high = geometry.origin +
+              geometry.resolution * Eigen::Vector2d(geometry.cols - 1, geometry.rows - 1) +
+              Eigen::Vector2d::Constant(margin);
+  area.target_cells =
+      static_cast<std::size_t>(std::ceil(coverage * static_cast<double>(geometry.cellCount())));
+  return area;
+}
+
 }  // namespace foothold::terrain_detail

@@ -84,11 +84,11 @@ PitField generatePitField(const GridGeometry& geometry, const PitFieldParams& pa
   geometry.validate();
   PitField field;
   field.heights = HeightGrid(geometry, 0.0);
-  const Eigen::Vector2d low = geometry.origin;
-  const Eigen::Vector2d high =
-      geometry.origin + geometry.resolution * Eigen::Vector2d(geometry.cols - 1, geometry.rows - 1);
-  const auto target = static_cast<std::size_t>(
-      std::ceil(params.coverage * static_cast<double>(geometry.cellCount())));
+  const terrain_detail::ScatterArea area =
+      terrain_detail::scatterArea(geometry, 0.0, params.coverage);
+  const Eigen::Vector2d& low = area.low;
+  const Eigen::Vector2d& high = area.high;
+  const std::size_t target = area.target_cells;
 
   std::mt19937_64 rng(seed);
   PitBins bins(low, params.diameter_max + params.min_wall);

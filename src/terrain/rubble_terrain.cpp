@@ -51,14 +51,11 @@ HeightGrid generateRubbleTerrain(const GridGeometry& geometry, const RubbleParam
   std::mt19937_64 rng(seed);
   HeightGrid grid = generateRoughTerrain(geometry, params.ground, rng());
 
-  const double margin = 0.5 * params.diameter_max;
-  const Eigen::Vector2d low = geometry.origin - Eigen::Vector2d::Constant(margin);
-  const Eigen::Vector2d high =
-      geometry.origin +
-      geometry.resolution * Eigen::Vector2d(geometry.cols - 1, geometry.rows - 1) +
-      Eigen::Vector2d::Constant(margin);
-  const auto target = static_cast<std::size_t>(
-      std::ceil(params.coverage * static_cast<double>(geometry.cellCount())));
+  const terrain_detail::ScatterArea area =
+      terrain_detail::scatterArea(geometry, 0.5 * params.diameter_max, params.coverage);
+  const Eigen::Vector2d& low = area.low;
+  const Eigen::Vector2d& high = area.high;
+  const std::size_t target = area.target_cells;
 
   std::vector<unsigned char> covered(geometry.cellCount(), 0);
   std::size_t covered_count = 0;

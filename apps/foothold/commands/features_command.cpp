@@ -74,18 +74,7 @@ void runFeatures(const FeaturesOptions& o) {
   computeMapCoefficients(map, foot_direction, nominal, k);
 
   Grid<double> certainty;
-  if (!o.certainty.empty()) {
-    // The certainty grid lies on the map's cells whatever its sidecar says.
-    MapLoadOptions same;
-    same.resolution = map.resolution();
-    same.origin = map.geometry().origin;
-    certainty = loadHeightGrid(o.certainty, same);
-    if (!certainty.geometry().sameAs(map.geometry())) {
-      throw InputError(fmt::format("--certainty: {} has {} x {} cells, the map {} x {}",
-                                   o.certainty, certainty.rows(), certainty.cols(), map.rows(),
-                                   map.cols()));
-    }
-  }
+  if (!o.certainty.empty()) certainty = loadCertaintyGrid(o.certainty, map);
   DescriptorBlock descriptors;
   if (o.descriptors) {
     DescriptorWorkspace workspace;
