@@ -11,6 +11,7 @@
 #include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/experiment_seeds.hpp"
+#include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/experiments/parallel_trials.hpp"
 #include "foothold/grid/map_io.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
@@ -53,6 +54,21 @@ nlohmann::json runJson(const RockyRun& run) {
 }
 
 }  // namespace
+
+ScenarioSurface learnScenarioSurface(const std::filesystem::path& dir, std::uint64_t seed, int jobs,
+                                     std::ostream* progress, const std::atomic<bool>* stop) {
+  CollectionProtocol protocol = defaultCollectionProtocol(CollectionStrategy::kPrimitives, true);
+  protocol.seed = seed;
+  const std::filesystem::path samples = dir / "samples-primitives.csv";
+  (void)collectOrReuse(protocol, samples, jobs, progress, stop);
+  const SurfaceVariant variant = paperSurfaceVariants()[3];
+  const LearnedSurface learned =
+      learnSurface(variant, loadSampleSet(samples, variant.inputs), LearningParams{});
+  if (!learned.surface) throw InputError("learning " + variant.name + ": " + learned.error);
+  createDirectories(dir / "surfaces");
+  learned.surface->save(dir / "surfaces" / (variant.name + ".json"));
+  return {learned.surface, variant.name};
+}
 
 RockyScenarioResult runRockyScenario(const RockyScenarioParams& params,
                                      std::shared_ptr<const DecisionSurface> surface,

@@ -15,7 +15,6 @@
 #include "foothold/core/angles.hpp"
 #include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/experiments/rocky_scenario.hpp"
 #include "foothold/viewer/offscreen_render.hpp"
 #include "foothold/viewer/run_directory.hpp"
@@ -54,19 +53,11 @@ void runScenario(const ScenarioOptions& o) {
   } else {
     // No surface given: the paper's best variant from the quick primitive sweep.
     std::cout << "no --surface: learning primitives-K1K2K3 from the quick primitive sweep\n";
-    CollectionProtocol protocol = defaultCollectionProtocol(CollectionStrategy::kPrimitives, true);
-    protocol.seed = o.seed;
-    const std::filesystem::path samples = dir / "samples-primitives.csv";
-    (void)collectOrReuse(protocol, samples, o.jobs,
-                         ::isatty(::fileno(stderr)) != 0 ? &std::cerr : nullptr, interrupt.flag());
-    const SurfaceVariant variant = paperSurfaceVariants()[3];
-    const LearnedSurface learned =
-        learnSurface(variant, loadSampleSet(samples, variant.inputs), LearningParams{});
-    if (!learned.surface) throw InputError("learning " + variant.name + ": " + learned.error);
-    createDirectories(dir / "surfaces");
-    learned.surface->save(dir / "surfaces" / (variant.name + ".json"));
-    surface = learned.surface;
-    surface_name = variant.name;
+    ScenarioSurface learned = learnScenarioSurface(
+        dir, o.seed, o.jobs, ::isatty(::fileno(stderr)) != 0 ? &std::cerr : nullptr,
+        interrupt.flag());
+    surface = std::move(learned.surface);
+    surface_name = std::move(learned.name);
   }
 
   params.record_scene = true;  // for the 3-D pictures below

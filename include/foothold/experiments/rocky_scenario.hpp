@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <string>
 
 #include "foothold/experiments/plot_tool.hpp"
@@ -62,6 +63,23 @@ struct RockyScenarioResult {
 
 /// Runs both walks (in parallel when jobs != 1). InputError for a bad path or
 /// a missing surface; SimulationError when a simulation diverges.
+/// A learned surface and its label.
+struct ScenarioSurface {
+  std::shared_ptr<const DecisionSurface> surface;
+  std::string name;
+};
+
+/// The surface the scenario walks with when none is given: the paper's best
+/// variant, primitives-K1K2K3, learned from the quick primitive sweep (seed
+/// `seed`) collected into DIR/samples-primitives.csv (reused when complete,
+/// resumed from its journal when interrupted) and saved as
+/// DIR/surfaces/primitives-K1K2K3.json. InputError when the collection is
+/// interrupted through `stop` or the fit fails.
+[[nodiscard]] ScenarioSurface learnScenarioSurface(const std::filesystem::path& dir,
+                                                   std::uint64_t seed, int jobs,
+                                                   std::ostream* progress,
+                                                   const std::atomic<bool>* stop);
+
 [[nodiscard]] RockyScenarioResult runRockyScenario(const RockyScenarioParams& params,
                                                    std::shared_ptr<const DecisionSurface> surface,
                                                    const std::string& surface_name, int jobs = 0);
