@@ -4,7 +4,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(foothold_${name} ${source})
-  foreach(module core grid terrain mapping features learning selection robot control recording sim experiments)
+  foreach(module core grid terrain mapping features learning selection robot control recording sim harness experiments)
     if(TARGET foothold_${module})
       target_link_libraries(foothold_${name} PRIVATE foothold::${module})
     endif()

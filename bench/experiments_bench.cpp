@@ -8,8 +8,8 @@
 #include <numeric>
 #include <vector>
 
-#include "foothold/experiments/parallel_trials.hpp"
-#include "foothold/experiments/sample_collector.hpp"
+#include "foothold/harness/parallel_trials.hpp"
+#include "foothold/harness/sample_collector.hpp"
 
 namespace {
 

@@ -14,8 +14,8 @@
 #include "foothold/features/terrain_coefficients.hpp"
 #include "foothold/learning/decision_surface.hpp"
 #include "foothold/selection/baseline_planners.hpp"
-#include "foothold/selection/foothold_selector.hpp"
-#include "foothold/selection/slip_model_selector.hpp"
+#include "foothold/selection/slip_model_planner.hpp"
+#include "foothold/selection/surface_planner.hpp"
 
 namespace {
 
@@ -132,40 +132,74 @@ void BM_SelectWindow(benchmark::State& state, FootholdPlanner& planner) {
 }
 
 void BM_SelectWindowLearned(benchmark::State& state) {
-  FootholdSelector planner(benchSurface());
+  SurfacePlanner planner(benchSurface());
   BM_SelectWindow(state, planner);
 }
 BENCHMARK(BM_SelectWindowLearned);
 
-void BM_SelectWindowLearnedWithReachability(benchmark::State& state) {
-  // A cheap stand-in for an IK test: a sphere of reach around a hip point.
-  FootholdSelector planner(benchSurface());
-  const ReachabilityPredicate within_reach = [](const Eigen::Vector3d& foot) {
-    return (foot - Eigen::Vector3d(foot.x() + 0.01, foot.y(), 0.1)).squaredNorm() < 0.2 * 0.2;
-  };
-  const HeightGrid& map = benchMap();
+// Times planner.choose over the benchmark's nominal footholds, with the
+// query that `query_at(nominal)` builds.
+template <typename QueryAt>
+void timeChoices(benchmark::State& state, FootholdPlanner& planner, const QueryAt& query_at) {
   const auto targets = nominals();
   SelectionWorkspace workspace;
   workspace.resize(planner.windowSize());
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(planner.choose({.map = map,
-                                             .nominal_xy = targets[i],
-                                             .foot_direction = kFootDirection,
-                                             .reachable = &within_reach},
-                                            workspace));
+    benchmark::DoNotOptimize(planner.choose(query_at(targets[i]), workspace));
     i = (i + 1) % targets.size();
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+void BM_SelectWindowLearnedWithReachability(benchmark::State& state) {
+  // A cheap stand-in for an IK test: a sphere of reach around a hip point.
+  SurfacePlanner planner(benchSurface());
+  const ReachabilityPredicate within_reach = [](const Eigen::Vector3d& foot) {
+    return (foot - Eigen::Vector3d(foot.x() + 0.01, foot.y(), 0.1)).squaredNorm() < 0.2 * 0.2;
+  };
+  const HeightGrid& map = benchMap();
+  timeChoices(state, planner, [&](const Eigen::Vector2d& nominal) {
+    return FootholdQuery{.map = map,
+                         .nominal_xy = nominal,
+                         .foot_direction = kFootDirection,
+                         .reachable = &within_reach};
+  });
+}
 BENCHMARK(BM_SelectWindowLearnedWithReachability);
+
+// The learned selector on a mapped terrain: the query carries the map's
+// certainty and inferred layers, as the online map gives them (every cell
+// certain enough but one in 50 too uncertain, one in 100 inferred).
+void BM_SelectWindowLearnedWithMapLayers(benchmark::State& state) {
+  SurfacePlanner planner(benchSurface());
+  const HeightGrid& map = benchMap();
+  CertaintyGrid certainty(map.geometry(), 15);
+  Grid<std::uint8_t> inferred(map.geometry(), 0);
+  for (int r = 0; r < map.rows(); ++r) {
+    for (int c = 0; c < map.cols(); ++c) {
+      const int cell = r * map.cols() + c;
+      if (cell % 50 == 7) certainty(r, c) = 1;
+      if (cell % 100 == 31) inferred(r, c) = 1;
+    }
+  }
+  timeChoices(state, planner, [&](const Eigen::Vector2d& nominal) {
+    return FootholdQuery{.map = map,
+                         .nominal_xy = nominal,
+                         .foot_direction = kFootDirection,
+                         .certainty = &certainty,
+                         .inferred = &inferred};
+  });
+  state.SetLabel("15x15 window, certainty and inferred layers");
+}
+BENCHMARK(BM_SelectWindowLearnedWithMapLayers);
 
 // The descriptor selector with the shipped model (15 descriptors + K3,
 // hinge basis): descriptors of the window block plus the model per cell.
 void BM_SelectWindowDescriptorModel(benchmark::State& state) {
   const std::filesystem::path shipped =
       std::filesystem::path(FOOTHOLD_SOURCE_DIR) / "models" / "learned.json";
-  SlipModelSelector planner(std::make_shared<const SlipModel>(loadSlipModel(shipped)));
+  SlipModelPlanner planner(std::make_shared<const SlipModel>(loadSlipModel(shipped)));
   BM_SelectWindow(state, planner);
 }
 BENCHMARK(BM_SelectWindowDescriptorModel);

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "foothold/experiments/walk_run.hpp"
+#include "foothold/harness/walk_run.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 #include "walk_bench_support.hpp"
 

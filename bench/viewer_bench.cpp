@@ -14,7 +14,7 @@
 #include <iostream>
 #include <memory>
 
-#include "foothold/experiments/walk_run.hpp"
+#include "foothold/harness/walk_run.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 #include "foothold/viewer/offscreen_context.hpp"
 #include "foothold/viewer/offscreen_render.hpp"

@@ -5,7 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "foothold/experiments/walk_run.hpp"
+#include "foothold/harness/walk_run.hpp"
 
 namespace foothold::bench {
 

@@ -11,7 +11,7 @@
 
 #include "foothold/learning/decision_surface.hpp"
 #include "foothold/learning/discretiser.hpp"
-#include "foothold/selection/foothold_selector.hpp"
+#include "foothold/selection/surface_planner.hpp"
 #include "foothold/terrain/rough_terrain.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 
@@ -31,12 +31,12 @@ int main() {
   }
 
   // 3. Learn: bin the samples in (K1, K2), fit a cubic by least squares.
-  const std::vector<TerrainInput> inputs{TerrainInput::kK1, TerrainInput::kK2};
+  const std::vector<CoefficientId> inputs{CoefficientId::kK1, CoefficientId::kK2};
   const auto surface = std::make_shared<const DecisionSurface>(DecisionSurface::fit(
       discretiseSamples(samples, inputs, {.bins_per_axis = 10}), {.degree = 3}));
 
   // 4. Select: Q = P(K1, K2) + 8·K4 over the window around the nominal foothold.
-  FootholdSelector selector(surface, SelectorParams{});
+  SurfacePlanner selector(surface, LearnedPlannerParams{});
   SelectionWorkspace workspace;  // reused across calls: no allocation after the first
   const FootholdQuery query{.map = map, .nominal_xy = {0.5, 0.5}};
   const FootholdChoice choice = selector.choose(query, workspace);

@@ -23,7 +23,7 @@
 #include <random>
 
 #include "foothold/control/kinematic_robot.hpp"
-#include "foothold/control/planner_foothold_provider.hpp"
+#include "foothold/control/planner_foothold_source.hpp"
 #include "foothold/control/stance_recorder.hpp"
 #include "foothold/control/standing_pose.hpp"
 #include "foothold/control/walking_controller.hpp"
@@ -31,7 +31,7 @@
 #include "foothold/mapping/heightfield_raycaster.hpp"
 #include "foothold/mapping/online_terrain_map.hpp"
 #include "foothold/mapping/structured_light_sensor.hpp"
-#include "foothold/selection/slip_model_selector.hpp"
+#include "foothold/selection/slip_model_planner.hpp"
 #include "foothold/terrain/rough_terrain.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 
@@ -68,9 +68,8 @@ int run(const char* model_path) {
 
   // Decision: the learned slip model, scoring every cell of the window.
   auto scorer = std::make_shared<const SlipModel>(loadSlipModel(model_path));
-  SlipModelSelector selector(scorer);
-  PlannerFootholdProvider footholds(model, selector, map.height(), &map.certainty(),
-                                    &map.inferred());
+  SlipModelPlanner selector(scorer);
+  PlannerFootholdSource footholds(model, selector, map.height(), &map.certainty(), &map.inferred());
 
   // Control: 0.9 m forward in the tripod gait. The camera looks about 0.25 m
   // ahead of the trunk, so the first steps land on ground it has not seen:

@@ -27,7 +27,7 @@ namespace py = pybind11;
 /// A height map with the optional layers of an elevation map.
 struct Map {
   HeightGrid heights;                          ///< [m], NaN = unknown
-  std::optional<Grid<double>> certainty;       ///< CAS count per cell, 0 = unknown
+  std::optional<CertaintyGrid> certainty;      ///< CAS count per cell, 0 = unknown
   std::optional<Grid<std::uint8_t>> inferred;  ///< 1 where the height was inferred
 };
 

@@ -12,6 +12,7 @@
 #include "foothold/core/error.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
 #include "foothold/features/terrain_descriptors.hpp"
+#include "foothold/grid/certainty_grid.hpp"
 
 namespace foothold::python {
 namespace {
@@ -45,13 +46,14 @@ py::dict descriptors(const Map& map, const py::object& certainty, double foot_ra
   params.edge_max_distance = edge_max_distance;
   params.validate();
   // certainty: None = the map's own layer (if any), False = none, or an array.
-  Grid<double> given;
-  const Grid<double>* grid = nullptr;
+  CertaintyGrid given;
+  const CertaintyGrid* grid = nullptr;
   if (certainty.is_none()) {
     if (map.certainty) grid = &*map.certainty;
   } else if (!(py::isinstance<py::bool_>(certainty) && !certainty.cast<bool>())) {
-    given = gridFromArray(certainty, map.heights.resolution(), map.heights.geometry().origin,
-                          "certainty");
+    given = certaintyFromValues(gridFromArray(certainty, map.heights.resolution(),
+                                              map.heights.geometry().origin, "certainty"),
+                                "certainty");
     grid = &given;
   }
   auto block = std::make_unique<DescriptorBlock>();

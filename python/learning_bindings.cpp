@@ -17,13 +17,13 @@
 
 #include "bindings.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/learning/coefficient_id.hpp"
 #include "foothold/learning/cross_validation.hpp"
 #include "foothold/learning/decision_surface.hpp"
 #include "foothold/learning/discretiser.hpp"
 #include "foothold/learning/hyperparameter_search.hpp"
 #include "foothold/learning/sample_set.hpp"
 #include "foothold/learning/slip_model.hpp"
-#include "foothold/learning/terrain_input.hpp"
 
 namespace foothold::python {
 namespace {
@@ -32,7 +32,7 @@ namespace {
 using SurfacePtr = std::shared_ptr<DecisionSurface>;
 using ModelPtr = std::shared_ptr<SlipModel>;
 
-std::vector<TerrainInput> inputList(const py::object& inputs) {
+std::vector<CoefficientId> inputList(const py::object& inputs) {
   if (py::isinstance<py::str>(inputs)) return parseInputList(inputs.cast<std::string>());
   std::string text;
   for (const py::handle item : inputs) {
@@ -109,7 +109,7 @@ py::dict sampleLabels(const SampleSet& s) {
   return out;
 }
 
-SampleSet samplesArgument(const py::object& samples, const std::vector<TerrainInput>& inputs) {
+SampleSet samplesArgument(const py::object& samples, const std::vector<CoefficientId>& inputs) {
   if (py::isinstance<SampleSet>(samples)) return samples.cast<SampleSet>();
   return loadSampleSet(toPath(samples), inputs);
 }
@@ -121,7 +121,7 @@ SurfacePtr learn(const py::object& samples_arg, const py::object& inputs_arg,
                  std::optional<int> bins_arg, std::optional<int> degree_arg,
                  std::optional<double> ridge_arg, const std::string& solver, bool clamp, int folds,
                  const std::optional<std::string>& group_by, std::uint64_t cv_seed) {
-  const std::vector<TerrainInput> inputs = inputList(inputs_arg);
+  const std::vector<CoefficientId> inputs = inputList(inputs_arg);
   if (ridge_arg && !(std::isfinite(*ridge_arg) && *ridge_arg >= 0.0)) {
     throw InputError("ridge: " + std::string(py::str(py::float_(*ridge_arg))) +
                      " is not a finite number >= 0");
@@ -181,17 +181,17 @@ SurfacePtr learn(const py::object& samples_arg, const py::object& inputs_arg,
 // last axis is K1..K4), with the shape of one column.
 struct Columns {
   std::vector<DoubleArray> keep;
-  std::array<const double*, kMaxTerrainInputs> columns{};
+  std::array<const double*, kCoefficientCount> columns{};
   std::vector<py::ssize_t> shape;
   std::size_t count = 0;
   std::vector<double> storage;  // the columns of a stacked array
 };
 
-Columns terrainColumns(const py::object& k, const std::vector<TerrainInput>& needed) {
+Columns terrainColumns(const py::object& k, const std::vector<CoefficientId>& needed) {
   Columns out;
   if (py::isinstance<py::dict>(k)) {
     const py::dict d = k.cast<py::dict>();
-    for (const TerrainInput input : needed) {
+    for (const CoefficientId input : needed) {
       const py::str name(std::string(inputName(input)));
       if (!d.contains(name)) {
         throw InputError("k: no column " + std::string(name) + " (the surface reads " +
@@ -216,19 +216,19 @@ Columns terrainColumns(const py::object& k, const std::vector<TerrainInput>& nee
     return out;
   }
   const DoubleArray a = DoubleArray::ensure(k);
-  if (!a || a.ndim() < 1 || a.shape(a.ndim() - 1) != kMaxTerrainInputs) {
+  if (!a || a.ndim() < 1 || a.shape(a.ndim() - 1) != kCoefficientCount) {
     PyErr_Clear();
     throw InputError("k: expected a dict of arrays K1..K4 or an array whose last axis is K1..K4");
   }
   out.shape.assign(a.shape(), a.shape() + a.ndim() - 1);
-  out.count = static_cast<std::size_t>(a.size()) / kMaxTerrainInputs;
-  out.storage.resize(out.count * kMaxTerrainInputs);
+  out.count = static_cast<std::size_t>(a.size()) / kCoefficientCount;
+  out.storage.resize(out.count * kCoefficientCount);
   for (std::size_t i = 0; i < out.count; ++i) {
-    for (std::size_t c = 0; c < kMaxTerrainInputs; ++c) {
-      out.storage[c * out.count + i] = a.data()[i * kMaxTerrainInputs + c];
+    for (std::size_t c = 0; c < kCoefficientCount; ++c) {
+      out.storage[c * out.count + i] = a.data()[i * kCoefficientCount + c];
     }
   }
-  for (std::size_t c = 0; c < kMaxTerrainInputs; ++c) {
+  for (std::size_t c = 0; c < kCoefficientCount; ++c) {
     out.columns[c] = out.storage.data() + c * out.count;
   }
   return out;
@@ -399,7 +399,7 @@ void bindLearning(py::module_& m) {
       .def_property_readonly("inputs",
                              [](const DecisionSurface& s) {
                                std::vector<std::string> names;
-                               for (const TerrainInput i : s.inputs())
+                               for (const CoefficientId i : s.inputs())
                                  names.emplace_back(inputName(i));
                                return names;
                              })
@@ -484,7 +484,7 @@ void bindLearning(py::module_& m) {
             options.ridge_lambda = ridge;
             options.clamp = clamp;
             options.validate();
-            std::vector<TerrainInput> k_inputs;
+            std::vector<CoefficientId> k_inputs;
             for (const std::string& name : inputs) {
               if (name.size() == 2 && (name[0] == 'K' || name[0] == 'k')) {
                 k_inputs.push_back(parseInput(name));

@@ -10,6 +10,7 @@
 
 #include "bindings.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/grid/certainty_grid.hpp"
 #include "foothold/grid/map_io.hpp"
 
 namespace foothold::python {
@@ -39,7 +40,7 @@ void setCertainty(Map& map, const py::object& certainty) {
     map.certainty.reset();
     return;
   }
-  map.certainty = layerFromArray(map, certainty, "certainty");
+  map.certainty = certaintyFromValues(layerFromArray(map, certainty, "certainty"), "certainty");
 }
 
 void setInferred(Map& map, const py::object& inferred) {
@@ -62,19 +63,7 @@ Map loadMap(const py::object& path, std::optional<double> resolution, const py::
   if (!origin.is_none()) options.origin = toVector2(origin, "origin");
   Map map{loadHeightGrid(toPath(path), options), std::nullopt, std::nullopt};
   if (!certainty.is_none()) {
-    // The certainty grid lies on the map's cells whatever its sidecar says.
-    MapLoadOptions same;
-    same.resolution = map.heights.resolution();
-    same.origin = map.heights.geometry().origin;
-    const std::string file = toPath(certainty);
-    HeightGrid grid = loadHeightGrid(file, same);
-    if (!grid.geometry().sameAs(map.heights.geometry())) {
-      throw InputError("certainty: " + file + " has " + std::to_string(grid.rows()) + " x " +
-                       std::to_string(grid.cols()) + " cells, the map " +
-                       std::to_string(map.heights.rows()) + " x " +
-                       std::to_string(map.heights.cols()));
-    }
-    map.certainty = std::move(grid);
+    map.certainty = loadCertaintyGrid(toPath(certainty), map.heights.geometry(), "certainty");
   }
   return map;
 }
@@ -82,7 +71,7 @@ Map loadMap(const py::object& path, std::optional<double> resolution, const py::
 void saveMap(const Map& map, const py::object& path) {
   const std::filesystem::path file = toPath(path);
   saveHeightGrid(map.heights, file);
-  if (map.certainty) saveHeightGrid(*map.certainty, certaintyPath(file));
+  if (map.certainty) saveHeightGrid(certaintyAsValues(*map.certainty), certaintyPath(file));
 }
 
 py::tuple origin(const Map& map) {
@@ -144,7 +133,9 @@ map to foothold's functions copies nothing.)")
             if (!map.certainty) return py::none();
             return gridView(*map.certainty, self);
           },
-          &setCertainty, "Certainty per cell (a view), or None.")
+          &setCertainty,
+          "Certainty per cell, CAS counts as uint8 (a view), or None. Set from any array of "
+          "whole numbers in [0, 255]; NaN reads as 0.")
       .def_property(
           "inferred",
           [](py::object self) -> py::object {

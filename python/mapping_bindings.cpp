@@ -30,11 +30,8 @@ py::object number(double value) {
 }
 
 Map mapFromSnapshot(MapSnapshot&& snapshot) {
-  Grid<double> certainty(snapshot.certainty.geometry(), 0.0);
-  for (std::size_t i = 0; i < certainty.values().size(); ++i) {
-    certainty.values()[i] = snapshot.certainty.values()[i];
-  }
-  return Map{std::move(snapshot.height), std::move(certainty), std::move(snapshot.inferred)};
+  return Map{std::move(snapshot.height), std::move(snapshot.certainty),
+             std::move(snapshot.inferred)};
 }
 
 py::array_t<double> pointArray(const std::vector<Eigen::Vector3d>& points) {

@@ -10,7 +10,7 @@
 #include "bindings.hpp"
 #include "foothold/control/standing_pose.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/experiments/walk_run.hpp"
+#include "foothold/harness/walk_run.hpp"
 
 namespace foothold::python {
 namespace {

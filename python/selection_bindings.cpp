@@ -16,13 +16,14 @@
 
 #include "bindings.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/experiments/walk_run.hpp"
+#include "foothold/grid/certainty_grid.hpp"
+#include "foothold/harness/walk_run.hpp"
 #include "foothold/learning/decision_surface.hpp"
 #include "foothold/learning/slip_model.hpp"
 #include "foothold/selection/baseline_planners.hpp"
 #include "foothold/selection/exclusion_reason.hpp"
-#include "foothold/selection/foothold_selector.hpp"
-#include "foothold/selection/slip_model_selector.hpp"
+#include "foothold/selection/slip_model_planner.hpp"
+#include "foothold/selection/surface_planner.hpp"
 
 namespace foothold::python {
 namespace {
@@ -73,7 +74,7 @@ class Tables {
 struct Selector {
   std::unique_ptr<FootholdPlanner> planner;
   SelectionWorkspace workspace;
-  Grid<double> certainty;        // a certainty array given per call, copied here
+  CertaintyGrid certainty;       // a certainty array given per call, copied here
   std::shared_ptr<Tables> last;  // the tables of the last answer
 
   Selector() = default;
@@ -104,8 +105,8 @@ struct Choice {
   }
 };
 
-SelectorParams selectorParams(int window, double k, double q_max, const CertaintyParams& c) {
-  SelectorParams p;
+LearnedPlannerParams selectorParams(int window, double k, double q_max, const CertaintyParams& c) {
+  LearnedPlannerParams p;
   p.window = window;
   p.k = k;
   p.q_max = q_max;
@@ -128,7 +129,7 @@ std::unique_ptr<FootholdPlanner> makePlanner(const py::object& planner, int wind
 
 Choice choose(Selector& s, const Map& map, const py::object& nominal, const py::object& foot_dir,
               const py::object& certainty) {
-  const Grid<double>* certainty_grid = nullptr;
+  const CertaintyGrid* certainty_grid = nullptr;
   const Grid<std::uint8_t>* inferred = nullptr;
   if (certainty.is_none()) {
     // The map's own layers, when it has them (a map from the sensor).
@@ -144,9 +145,9 @@ Choice choose(Selector& s, const Map& map, const py::object& nominal, const py::
                        std::to_string(map.heights.cols()) + ")");
     }
     if (!s.certainty.geometry().sameAs(map.heights.geometry())) {
-      s.certainty = Grid<double>(map.heights.geometry());
+      s.certainty = CertaintyGrid(map.heights.geometry());
     }
-    std::copy_n(a.data(), s.certainty.values().size(), s.certainty.values().begin());
+    assignCertainty({a.data(), s.certainty.values().size()}, s.certainty, "certainty");
     certainty_grid = &s.certainty;
   }
   const FootholdQuery query{.map = map.heights,
@@ -286,7 +287,7 @@ void bindSelection(py::module_& m) {
                " cells acceptable>";
       });
 
-  const SelectorParams defaults;
+  const LearnedPlannerParams defaults;
   py::class_<Selector>(m, "Selector",
                        "A foothold planner and its reusable workspace: Q = P + k K4 over the W x W "
                        "window around the nominal foothold for the learned planners, or a "

@@ -82,7 +82,7 @@ if(TARGET foothold_viewer)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/viewer_links.txt "${viewer_links}\n")
   add_test(NAME LayerCheck.TheViewerLinksNeitherTheSimulatorNorTheExperiments
            COMMAND ${CMAKE_COMMAND} -DLINKS=${CMAKE_CURRENT_BINARY_DIR}/viewer_links.txt
-                   "-DFORBIDDEN=foothold_sim;foothold_experiments;PkgConfig::ODE"
+                   "-DFORBIDDEN=foothold_sim;foothold_harness;foothold_experiments;PkgConfig::ODE"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/forbidden_links.cmake)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/links_with_ode.txt "foothold_grid\nPkgConfig::ODE\n")
   add_test(NAME LayerCheck.ReportsAForbiddenLink

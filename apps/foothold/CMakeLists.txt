@@ -3,7 +3,7 @@
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_executable(foothold main.cpp cli_support.cpp ${command_sources})
 target_include_directories(foothold PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-set(app_modules core grid terrain mapping features learning selection robot control recording sim experiments viewer)
+set(app_modules core grid terrain mapping features learning selection robot control recording sim harness experiments viewer)
 foreach(module ${app_modules})
   if(TARGET foothold_${module})
     target_link_libraries(foothold PRIVATE foothold::${module})

@@ -21,19 +21,6 @@ extern "C" void raiseInterruptFlag(int /*signal*/) {
 
 }  // namespace
 
-Grid<double> loadCertaintyGrid(const std::string& path, const HeightGrid& map) {
-  MapLoadOptions same;
-  same.resolution = map.resolution();
-  same.origin = map.geometry().origin;
-  HeightGrid certainty = loadHeightGrid(path, same);
-  if (!certainty.geometry().sameAs(map.geometry())) {
-    throw InputError("--certainty: " + path + " has " + std::to_string(certainty.rows()) + " x " +
-                     std::to_string(certainty.cols()) + " cells, the map " +
-                     std::to_string(map.rows()) + " x " + std::to_string(map.cols()));
-  }
-  return certainty;
-}
-
 CLI::Validator atLeast(long long minimum) {
   return CLI::Validator(
       [minimum](std::string& text) -> std::string {

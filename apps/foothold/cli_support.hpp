@@ -27,10 +27,6 @@ enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitSim
 /// Call after the options are declared, before parsing.
 void requireFiniteNumbers(CLI::App& app);
 
-/// The `--certainty` grid of `map`: read on the map's cells whatever its
-/// sidecar says; InputError when its cell counts differ from the map's.
-Grid<double> loadCertaintyGrid(const std::string& path, const HeightGrid& map);
-
 // "x,y" and "x,y,z" options: parseVector2 / parseVector3 of
 // foothold/core/number_list.hpp, with the option's name in the message.
 

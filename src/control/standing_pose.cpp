@@ -83,9 +83,9 @@ struct Attempt {
   std::string why;
 };
 
-Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
-                        FootholdProvider& provider, const Eigen::Vector2d& xy, double yaw, double h,
-                        double support_radius, bool allow_nominal) {
+Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait, FootholdSource& source,
+                        const Eigen::Vector2d& xy, double yaw, double h, double support_radius,
+                        bool allow_nominal) {
   Attempt a;
   const Eigen::Matrix3d heading = rotationFromRollPitchYaw(0.0, 0.0, yaw);
   std::array<Eigen::Vector2d, kLegCount> nominal_xy{};
@@ -93,7 +93,7 @@ Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
   for (int l = 0; l < kLegCount; ++l) {
     const auto ls = static_cast<std::size_t>(l);
     nominal_xy[ls] = xy + (heading * model.nominalFootInTrunk(l, h)).head<2>();
-    const double z = provider.terrainHeight(nominal_xy[ls]);
+    const double z = source.terrainHeight(nominal_xy[ls]);
     if (!std::isfinite(z)) {
       a.why =
           "no terrain under leg " + std::string(legName(l)) + " at " + formatPoint(nominal_xy[ls]);
@@ -101,7 +101,7 @@ Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
     }
     support += z / kLegCount;
   }
-  const double under = highestTerrainUnderTrunk(model, provider, xy, yaw);
+  const double under = highestTerrainUnderTrunk(model, source, xy, yaw);
   double z = trunkOriginOverFootholds(model, support, h, under, gait.trunk_terrain_clearance);
   // The body-clearance bound of walking (trunk_support_clearance): the six
   // footholds' mean must leave the trunk clear of the terrain under it.
@@ -112,7 +112,7 @@ Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
   std::array<double, kLegCount> expected{};
   for (int l = 0; l < kLegCount; ++l) {
     expected[static_cast<std::size_t>(l)] =
-        provider.terrainHeight(nominal_xy[static_cast<std::size_t>(l)]);
+        source.terrainHeight(nominal_xy[static_cast<std::size_t>(l)]);
   }
   auto poseAt = [&](double origin_z) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -147,7 +147,7 @@ Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
         }
         request.lowest_height = kLegCount * support_min - others;
       }
-      ProvidedFoothold answer = provider.choose(request);
+      ProvidedFoothold answer = source.choose(request);
       a.pose.acceptable[ls] = answer.found;
       if (!answer.found) {
         if (!allow_nominal) {
@@ -157,7 +157,7 @@ Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
         }
         // As a step that is not achievable: the nominal foothold.
         answer.position = Eigen::Vector3d(nominal_xy[ls].x(), nominal_xy[ls].y(),
-                                          provider.terrainHeight(nominal_xy[ls]));
+                                          source.terrainHeight(nominal_xy[ls]));
       }
       a.pose.choices[ls] = answer;
       a.pose.footholds[ls] = answer.position;
@@ -167,7 +167,7 @@ Attempt tryStandingPose(const HexapodModel& model, const GaitParams& gait,
   }
   // The underside over the terrain right under the trunk (no margin).
   const double bottom = z - 0.5 * model.trunk().size.z();
-  const double right_under = highestTerrainUnderTrunk(model, provider, xy, yaw, 0.0);
+  const double right_under = highestTerrainUnderTrunk(model, source, xy, yaw, 0.0);
   if (std::isfinite(right_under) && bottom < right_under + kUndersideTolerance) {
     a.why = "the trunk would touch the terrain under it (its underside " +
             formatMetres(right_under + kUndersideTolerance - bottom) + " too low)";
@@ -204,7 +204,7 @@ void StartAreaParams::validate() const {
 }
 
 StandingPose chooseStandingPose(const HexapodModel& model, const GaitParams& gait,
-                                FootholdProvider& provider, const Eigen::Vector2d& xy, double yaw,
+                                FootholdSource& source, const Eigen::Vector2d& xy, double yaw,
                                 const StartAreaParams& area) {
   if (!xy.allFinite() || !std::isfinite(yaw)) {
     throw InputError("start pose: position and yaw must be finite");
@@ -249,7 +249,7 @@ StandingPose chooseStandingPose(const HexapodModel& model, const GaitParams& gai
     for (double radius : radii) {
       for (const Eigen::Vector2d& place : places) {
         for (double h : clearances) {
-          Attempt a = tryStandingPose(model, gait, provider, place, yaw, h, radius, allow_nominal);
+          Attempt a = tryStandingPose(model, gait, source, place, yaw, h, radius, allow_nominal);
           if (a.ok) {
             a.pose.trunk_pose.translation().z() += area.drop;
             return a.pose;

@@ -6,7 +6,7 @@
 
 namespace foothold {
 
-double highestTerrainUnderTrunk(const HexapodModel& model, const FootholdProvider& terrain,
+double highestTerrainUnderTrunk(const HexapodModel& model, const FootholdSource& terrain,
                                 const Eigen::Vector2d& xy, double yaw, double margin) {
   const Eigen::Vector3d& size = model.trunk().size;
   const double length = size.x() + 2.0 * margin;

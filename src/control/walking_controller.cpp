@@ -53,8 +53,8 @@ Eigen::Vector3d swingPoint(const Eigen::Vector3d& from, const Eigen::Vector3d& t
 }  // namespace
 
 WalkingController::WalkingController(const HexapodModel& model, const GaitParams& gait,
-                                     std::vector<BodyStep> steps, FootholdProvider& provider)
-    : model_(&model), gait_(gait), plan_(std::move(steps)), provider_(&provider) {
+                                     std::vector<BodyStep> steps, FootholdSource& source)
+    : model_(&model), gait_(gait), plan_(std::move(steps)), source_(&source) {
   gait_.validate();
   const StanceParams& stance = model.stance();
   trunk_height_ = gait_.trunk_height.value_or(stance.trunk_height);
@@ -296,7 +296,7 @@ void WalkingController::beginHalfCycle(const RobotSensors& sensors) {
     const double a = gait_.touchdown_angle;
     leg.direction =
         Eigen::Vector3d(std::cos(a) * heading.x(), std::cos(a) * heading.y(), -std::sin(a));
-    double expected = provider_->terrainHeight(leg.nominal_xy);
+    double expected = source_->terrainHeight(leg.nominal_xy);
     if (!std::isfinite(expected)) expected = supportHeight();
     leg.choice.position = Eigen::Vector3d(leg.nominal_xy.x(), leg.nominal_xy.y(), expected);
   }
@@ -341,7 +341,7 @@ void WalkingController::planApproach(Leg& leg, const Eigen::Vector3d& foothold) 
 }
 
 double WalkingController::terrainUnderTrunk(const Eigen::Vector2d& xy, double yaw) const {
-  return highestTerrainUnderTrunk(*model_, *provider_, xy, yaw);
+  return highestTerrainUnderTrunk(*model_, *source_, xy, yaw);
 }
 
 double WalkingController::clearanceAlong(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
@@ -360,7 +360,7 @@ double WalkingController::clearanceAlong(const Eigen::Vector3d& from, const Eige
   for (int k = 0; k < samples; ++k) {
     const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / (samples - 1));
     for (double side : {0.0, -radius, radius}) {
-      const double z = provider_->terrainHeight(p + side * across);
+      const double z = source_->terrainHeight(p + side * across);
       if (std::isfinite(z)) highest = std::max(highest, z);
     }
   }
@@ -376,7 +376,7 @@ double WalkingController::highestTerrainWithin(const Eigen::Vector2d& xy, double
     for (int j = -n; j <= n; ++j) {
       const Eigen::Vector2d d(i * kSpacing, j * kSpacing);
       if (d.squaredNorm() > radius * radius + 1e-12) continue;
-      const double z = provider_->terrainHeight(xy + d);
+      const double z = source_->terrainHeight(xy + d);
       if (std::isfinite(z)) highest = std::max(highest, z);
     }
   }
@@ -458,7 +458,7 @@ void WalkingController::chooseFootholds(const std::array<int, 3>& group) {
           // (whose floor a small disc would accept), always counts at full size.
           request.wall_radius = gait_.foot_support_radius;
           request.support_drop = gait_.foot_support_drop;
-          answers[i] = provider_->choose(request);
+          answers[i] = source_->choose(request);
           all = all && answers[i].found;
         }
         if (!have_first) {

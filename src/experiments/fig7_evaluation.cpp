@@ -12,18 +12,18 @@
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/experiments/experiment_seeds.hpp"
-#include "foothold/experiments/parallel_trials.hpp"
+#include "foothold/harness/experiment_seeds.hpp"
+#include "foothold/harness/parallel_trials.hpp"
+#include "foothold/harness/result_json.hpp"
 #include "foothold/learning/cross_validation.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
-#include "json_fields.hpp"
 
 namespace foothold {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-using experiments_detail::numberOrNull;
+using result_json::numberOrNull;
 
 ConditionSummary summarise(const EvaluationCondition& condition, std::vector<EvaluationRun> runs) {
   ConditionSummary s;
@@ -57,7 +57,7 @@ ConditionSummary summarise(const EvaluationCondition& condition, std::vector<Eva
 }  // namespace
 
 std::vector<SurfaceVariant> paperSurfaceVariants() {
-  using enum TerrainInput;
+  using enum CoefficientId;
   return {
       {"random-K1K2", CollectionStrategy::kRandom, {kK1, kK2}},
       {"random-K1K2K3", CollectionStrategy::kRandom, {kK1, kK2, kK3}},

@@ -7,9 +7,9 @@
 
 #include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/experiments/progress_line.hpp"
-#include "foothold/experiments/sample_collection.hpp"
-#include "foothold/experiments/sample_files.hpp"
+#include "foothold/harness/progress_line.hpp"
+#include "foothold/harness/sample_collection.hpp"
+#include "foothold/harness/sample_files.hpp"
 
 namespace foothold {
 namespace {
@@ -72,8 +72,8 @@ Fig7PipelineResult runFig7Pipeline(const Fig7PipelineOptions& options) {
   result.samples_primitives = samplesFor(options.samples_primitives, options.primitive_protocol);
 
   // 2. The four surfaces.
-  const std::vector<TerrainInput> all_inputs{TerrainInput::kK1, TerrainInput::kK2,
-                                             TerrainInput::kK3};
+  const std::vector<CoefficientId> all_inputs{CoefficientId::kK1, CoefficientId::kK2,
+                                              CoefficientId::kK3};
   const SampleSet random_samples = loadSampleSet(result.samples_random, all_inputs);
   const SampleSet primitive_samples = loadSampleSet(result.samples_primitives, all_inputs);
   createDirectories(options.out / "surfaces");

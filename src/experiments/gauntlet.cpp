@@ -12,19 +12,19 @@
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/experiments/experiment_seeds.hpp"
 #include "foothold/experiments/fig7_evaluation.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
-#include "foothold/experiments/parallel_trials.hpp"
 #include "foothold/grid/map_io.hpp"
+#include "foothold/harness/experiment_seeds.hpp"
+#include "foothold/harness/parallel_trials.hpp"
+#include "foothold/harness/result_json.hpp"
 #include "foothold/sim/hexapod_simulation.hpp"
-#include "json_fields.hpp"
 
 namespace foothold {
 namespace {
 
-using experiments_detail::fallCauseJson;
-using experiments_detail::numberOrNull;
+using result_json::fallCauseJson;
+using result_json::numberOrNull;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -315,7 +315,7 @@ std::shared_ptr<const DecisionSurface> learnBenchmarkSurface(const std::filesyst
   (void)collectOrReuse(protocol, samples, jobs, progress, stop);
   const SurfaceVariant variant{"primitives-K1K2K3",
                                CollectionStrategy::kPrimitives,
-                               {TerrainInput::kK1, TerrainInput::kK2, TerrainInput::kK3}};
+                               {CoefficientId::kK1, CoefficientId::kK2, CoefficientId::kK3}};
   const LearnedSurface learned = learnSurface(variant, loadSampleSet(samples, variant.inputs));
   if (!learned.surface) {
     throw InputError("gauntlet: the learned planner's surface could not be fitted: " +

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "foothold/experiments/shipped_files.hpp"
+#include "foothold/harness/shipped_files.hpp"
 
 namespace foothold {
 namespace {

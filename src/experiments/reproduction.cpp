@@ -12,8 +12,8 @@
 #include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
-#include "foothold/experiments/progress_line.hpp"
-#include "foothold/experiments/sample_files.hpp"
+#include "foothold/harness/progress_line.hpp"
+#include "foothold/harness/sample_files.hpp"
 #include "reproduction_run.hpp"
 
 namespace foothold {
@@ -120,7 +120,7 @@ void drawSurfaceFigures(ReproductionRun& run, const Plotter& plot) {
   }
   if (run.truth.surfaces.size() > 2 && run.truth.surfaces[2].surface) {
     const SampleSet primitive_samples = loadSampleSet(
-        run.truth.samples_primitives, {TerrainInput::kK1, TerrainInput::kK2, TerrainInput::kK3});
+        run.truth.samples_primitives, {CoefficientId::kK1, CoefficientId::kK2, CoefficientId::kK3});
     run.ambiguity =
         experiments_detail::measureAmbiguity(primitive_samples, *run.truth.surfaces[2].surface);
   }

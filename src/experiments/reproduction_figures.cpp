@@ -3,8 +3,8 @@
 #include <map>
 #include <optional>
 
-#include "foothold/experiments/experiment_seeds.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
+#include "foothold/harness/experiment_seeds.hpp"
 #include "foothold/selection/score_table.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 #include "reproduction_run.hpp"
@@ -14,7 +14,7 @@ namespace foothold::experiments_detail {
 Ambiguity measureAmbiguity(const SampleSet& samples, const DecisionSurface& surface) {
   const TrainingPoints& tp = surface.trainingPoints();
   const int bins = std::max(tp.bins_per_axis, 1);
-  const std::vector<TerrainInput>& inputs = surface.inputs();
+  const std::vector<CoefficientId>& inputs = surface.inputs();
   std::map<std::vector<int>, std::pair<double, std::size_t>> sums;
   std::vector<std::vector<int>> keys(samples.size());
   double total = 0.0;
@@ -79,7 +79,7 @@ WindowFigure windowFigure(const ReproductionPlan& plan, const LearnedSurface& be
   if (roughest < 0.0) return figure;
   const double touchdown = GaitParams{}.touchdown_angle;
   const Eigen::Vector3d f(std::cos(touchdown), 0.0, -std::sin(touchdown));
-  FootholdSelector selector(best.surface, e.selector);
+  SurfacePlanner selector(best.surface, e.selector);
   SelectionWorkspace workspace;
   const FootholdQuery query{.map = terrain, .nominal_xy = figure.nominal, .foot_direction = f};
   figure.choice = selector.choose(query, workspace);

@@ -16,10 +16,10 @@
 #include "foothold/core/angles.hpp"
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/experiments/parallel_trials.hpp"
-#include "foothold/experiments/progress_line.hpp"
-#include "foothold/experiments/sample_files.hpp"
-#include "json_fields.hpp"
+#include "foothold/harness/parallel_trials.hpp"
+#include "foothold/harness/progress_line.hpp"
+#include "foothold/harness/result_json.hpp"
+#include "foothold/harness/sample_files.hpp"
 #include "reproduction_run.hpp"
 
 #ifndef FOOTHOLD_VERSION
@@ -147,8 +147,8 @@ nlohmann::json reportJson(const ReproductionRun& run, const std::vector<Finding>
                             {"group_by", v->group_by},
                             {"n", v->n},
                             {"rmse", v->rmse},
-                            {"r2", experiments_detail::numberOrNull(v->r2)},
-                            {"spearman", experiments_detail::numberOrNull(v->spearman)}};
+                            {"r2", result_json::numberOrNull(v->r2)},
+                            {"spearman", result_json::numberOrNull(v->spearman)}};
       } else {
         sj["validation_error"] = s.validation_error;
       }

@@ -16,7 +16,7 @@
 #include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/experiments/reproduction.hpp"
 #include "foothold/learning/sample_set.hpp"
-#include "foothold/selection/foothold_selector.hpp"
+#include "foothold/selection/surface_planner.hpp"
 
 namespace foothold::experiments_detail {
 

@@ -10,17 +10,17 @@
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/experiments/experiment_seeds.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
-#include "foothold/experiments/parallel_trials.hpp"
 #include "foothold/grid/map_io.hpp"
+#include "foothold/harness/experiment_seeds.hpp"
+#include "foothold/harness/parallel_trials.hpp"
+#include "foothold/harness/result_json.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
-#include "json_fields.hpp"
 
 namespace foothold {
 namespace {
 
-using experiments_detail::numberOrNull;
+using result_json::numberOrNull;
 
 double highestFoothold(const WalkResult& r) {
   double highest = 0.0;

@@ -100,7 +100,7 @@ void checkPad(const TerrainDescriptorParams& p, double resolution) {
   }
 }
 
-void checkCertainty(const HeightGrid& map, const Grid<double>* certainty) {
+void checkCertainty(const HeightGrid& map, const CertaintyGrid* certainty) {
   if (certainty != nullptr && !certainty->geometry().sameAs(map.geometry())) {
     throw InputError("terrain descriptors: the certainty grid's geometry differs from the map's");
   }
@@ -110,11 +110,9 @@ inline double heightOrNaN(const HeightGrid& map, int row, int col) noexcept {
   return map.geometry().contains({row, col}) ? map(row, col) : kNaN;
 }
 
-/// Certainty of an on-map cell: the grid's value, 0 without a grid or where NaN.
-inline double certaintyAt(const Grid<double>* certainty, int row, int col) noexcept {
-  if (certainty == nullptr) return 0.0;
-  const double c = (*certainty)(row, col);
-  return std::isnan(c) ? 0.0 : c;
+/// Certainty of an on-map cell: the grid's value, 0 without a grid.
+inline double certaintyAt(const CertaintyGrid* certainty, int row, int col) noexcept {
+  return certainty == nullptr ? 0.0 : static_cast<double>((*certainty)(row, col));
 }
 
 void prepare(DescriptorWorkspace& ws, const TerrainDescriptorParams& p, double resolution) {
@@ -460,7 +458,7 @@ void TerrainDescriptorParams::validate() const {
         "edge_max_distance must be in (0, 0.2] m", edge_max_distance);
 }
 
-DescriptorVector computeDescriptors(const HeightGrid& map, const Grid<double>* certainty,
+DescriptorVector computeDescriptors(const HeightGrid& map, const CertaintyGrid* certainty,
                                     CellIndex cell, const TerrainDescriptorParams& params) {
   params.validate();
   checkCertainty(map, certainty);
@@ -554,7 +552,7 @@ DescriptorVector computeDescriptors(const HeightGrid& map, const Grid<double>* c
   return out;
 }
 
-void computeDescriptorBlock(const HeightGrid& map, const Grid<double>* certainty, CellIndex first,
+void computeDescriptorBlock(const HeightGrid& map, const CertaintyGrid* certainty, CellIndex first,
                             int rows, int cols, const TerrainDescriptorParams& params,
                             DescriptorWorkspace& ws, DescriptorBlock& out) {
   params.validate();
@@ -632,7 +630,7 @@ void computeDescriptorBlock(const HeightGrid& map, const Grid<double>* certainty
   }
 }
 
-void computeDescriptorMap(const HeightGrid& map, const Grid<double>* certainty,
+void computeDescriptorMap(const HeightGrid& map, const CertaintyGrid* certainty,
                           const TerrainDescriptorParams& params, DescriptorWorkspace& workspace,
                           DescriptorBlock& out) {
   if (map.empty()) throw InputError("terrain descriptors: the map is empty");

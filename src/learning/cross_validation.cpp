@@ -110,13 +110,13 @@ FoldAssignment assignFolds(const SampleSet& samples, const CrossValidationOption
   return out;
 }
 
-CrossValidation crossValidate(const SampleSet& samples, const std::vector<TerrainInput>& inputs,
+CrossValidation crossValidate(const SampleSet& samples, const std::vector<CoefficientId>& inputs,
                               const DiscretiserParams& bins, const FitOptions& fit,
                               const CrossValidationOptions& options) {
   return crossValidate(samples, inputs, bins, fit, options, assignFolds(samples, options));
 }
 
-CrossValidation crossValidate(const SampleSet& samples, const std::vector<TerrainInput>& inputs,
+CrossValidation crossValidate(const SampleSet& samples, const std::vector<CoefficientId>& inputs,
                               const DiscretiserParams& bins, const FitOptions& fit,
                               const CrossValidationOptions& options,
                               const FoldAssignment& assignment) {

@@ -31,7 +31,7 @@ std::string fmtDouble(double v) {
 void checkPoints(const TrainingPoints& points) {
   const auto& inputs = points.inputs;
   if (inputs.empty()) throw InputError("no terrain inputs chosen (expected e.g. K1,K2,K3)");
-  if (inputs.size() > static_cast<std::size_t>(kMaxTerrainInputs)) {
+  if (inputs.size() > static_cast<std::size_t>(kCoefficientCount)) {
     throw InputError("more than four terrain inputs");
   }
   for (std::size_t i = 0; i < inputs.size(); ++i) {
@@ -256,7 +256,7 @@ DecisionSurface DecisionSurface::withValidation(const SurfaceValidation& validat
 }
 
 double DecisionSurface::evaluate(std::span<const double> x) const noexcept {
-  std::array<double, kMaxTerrainInputs> u{};
+  std::array<double, kCoefficientCount> u{};
   for (int i = 0; i < input_count_; ++i) {
     const auto s = static_cast<std::size_t>(i);
     u[s] = (x[s] - mid_[s]) * inverse_half_range_[s];
@@ -275,7 +275,7 @@ void DecisionSurface::evaluate(std::span<const TerrainCoefficients> k,
     out[p] = evaluate(k[p]);
 }
 
-void DecisionSurface::evaluateColumns(const std::array<const double*, kMaxTerrainInputs>& columns,
+void DecisionSurface::evaluateColumns(const std::array<const double*, kCoefficientCount>& columns,
                                       std::size_t count, double* out,
                                       std::uint8_t* inside) const noexcept {
   ColumnArgs args;

@@ -169,7 +169,7 @@ std::string DecisionSurface::toJson() const {
       "Predicted slip P = sum_t coefficients[t] * prod_i u_i^exponents[t][i], with "
       "u_i = (K_i - (lower_i + upper_i) / 2) / ((upper_i - lower_i) / 2) for the inputs in order";
   json inputs = json::array();
-  for (const TerrainInput input : inputs_)
+  for (const CoefficientId input : inputs_)
     inputs.push_back(std::string(inputName(input)));
   doc["inputs"] = inputs;
   doc["degree"] = basis_.degree();
@@ -260,7 +260,7 @@ DecisionSurface DecisionSurface::fromJson(std::string_view text, const std::stri
 
   TrainingPoints points;
   const json& inputs = r.array(r.member(doc, "", "inputs"), "inputs");
-  if (inputs.empty() || inputs.size() > static_cast<std::size_t>(kMaxTerrainInputs)) {
+  if (inputs.empty() || inputs.size() > static_cast<std::size_t>(kCoefficientCount)) {
     r.fail("inputs", "must list 1..4 of K1..K4");
   }
   std::string input_list;

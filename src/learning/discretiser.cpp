@@ -13,7 +13,7 @@ namespace {
 
 constexpr int kMaxBinsPerAxis = 10000;
 
-void checkInputs(const std::vector<TerrainInput>& inputs) {
+void checkInputs(const std::vector<CoefficientId>& inputs) {
   if (inputs.empty()) throw InputError("no terrain inputs chosen (expected e.g. K1,K2,K3)");
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
@@ -25,7 +25,7 @@ void checkInputs(const std::vector<TerrainInput>& inputs) {
 }
 
 // Inputs, bounds and finiteness checks shared by both ways of making points.
-TrainingPoints startPoints(const SampleSet& samples, const std::vector<TerrainInput>& inputs) {
+TrainingPoints startPoints(const SampleSet& samples, const std::vector<CoefficientId>& inputs) {
   checkInputs(inputs);
   if (samples.samples.empty()) throw InputError("no samples to learn from");
   const auto d = static_cast<Eigen::Index>(inputs.size());
@@ -62,7 +62,7 @@ void DiscretiserParams::validate() const {
   }
 }
 
-TrainingPoints discretiseSamples(const SampleSet& samples, const std::vector<TerrainInput>& inputs,
+TrainingPoints discretiseSamples(const SampleSet& samples, const std::vector<CoefficientId>& inputs,
                                  const DiscretiserParams& params) {
   params.validate();
   TrainingPoints points = startPoints(samples, inputs);
@@ -118,7 +118,7 @@ TrainingPoints discretiseSamples(const SampleSet& samples, const std::vector<Ter
 }
 
 TrainingPoints trainingPointsFromSamples(const SampleSet& samples,
-                                         const std::vector<TerrainInput>& inputs) {
+                                         const std::vector<CoefficientId>& inputs) {
   TrainingPoints points = startPoints(samples, inputs);
   const auto n = static_cast<Eigen::Index>(samples.samples.size());
   const auto d = static_cast<Eigen::Index>(inputs.size());

@@ -98,7 +98,7 @@ std::vector<std::size_t> HyperparameterSearch::ranking() const {
 }
 
 HyperparameterSearch searchHyperparameters(const SampleSet& samples,
-                                           const std::vector<TerrainInput>& inputs,
+                                           const std::vector<CoefficientId>& inputs,
                                            const HyperparameterGrid& grid, const FitOptions& base,
                                            const CrossValidationOptions& options) {
   grid.validate();

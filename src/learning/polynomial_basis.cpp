@@ -20,7 +20,7 @@
 namespace foothold {
 namespace {
 
-using Exponents = std::array<std::uint8_t, kMaxTerrainInputs>;
+using Exponents = std::array<std::uint8_t, kCoefficientCount>;
 
 // Appends every exponent vector of `variables` variables with total `degree`,
 // higher powers of earlier variables first.
@@ -238,8 +238,8 @@ constexpr auto kKernels =
 
 PolynomialBasis::PolynomialBasis(int variables, int degree)
     : variables_(variables), degree_(degree) {
-  if (variables < 1 || variables > kMaxTerrainInputs) {
-    throw InputError("a polynomial basis needs 1.." + std::to_string(kMaxTerrainInputs) +
+  if (variables < 1 || variables > kCoefficientCount) {
+    throw InputError("a polynomial basis needs 1.." + std::to_string(kCoefficientCount) +
                      " variables, got " + std::to_string(variables));
   }
   if (degree < 0 || degree > kMaxPolynomialDegree) {
@@ -288,7 +288,7 @@ void PolynomialBasis::combineColumns(std::span<const double> coefficients, const
     column_kernel_(coefficients.data(), args, count, out, inside);
     return;
   }
-  std::array<double, kMaxTerrainInputs> u{};
+  std::array<double, kCoefficientCount> u{};
   for (std::size_t p = 0; p < count; ++p) {
     bool ok = true;
     for (int v = 0; v < variables_; ++v) {

@@ -10,22 +10,22 @@
 namespace foothold {
 namespace {
 
-constexpr std::array<TerrainInput, kMaxTerrainInputs> kAllInputs = {
-    TerrainInput::kK1, TerrainInput::kK2, TerrainInput::kK3, TerrainInput::kK4};
+constexpr std::array<CoefficientId, kCoefficientCount> kAllInputs = {
+    CoefficientId::kK1, CoefficientId::kK2, CoefficientId::kK3, CoefficientId::kK4};
 constexpr std::string_view kSlipColumn = "slip";
 
-void setInput(TerrainCoefficients& k, TerrainInput input, double value) noexcept {
+void setInput(TerrainCoefficients& k, CoefficientId input, double value) noexcept {
   switch (input) {
-    case TerrainInput::kK1:
+    case CoefficientId::kK1:
       k.k1 = value;
       break;
-    case TerrainInput::kK2:
+    case CoefficientId::kK2:
       k.k2 = value;
       break;
-    case TerrainInput::kK3:
+    case CoefficientId::kK3:
       k.k3 = value;
       break;
-    case TerrainInput::kK4:
+    case CoefficientId::kK4:
       k.k4 = value;
       break;
   }
@@ -34,14 +34,14 @@ void setInput(TerrainCoefficients& k, TerrainInput input, double value) noexcept
 }  // namespace
 
 SampleSet sampleSetFromTable(const CsvTable& table,
-                             const std::vector<TerrainInput>& required_inputs) {
+                             const std::vector<CoefficientId>& required_inputs) {
   // Columns of the four coefficients; a required one must be present.
-  std::array<std::optional<std::size_t>, kMaxTerrainInputs> k_column;
-  std::array<bool, kMaxTerrainInputs> required{};
-  for (const TerrainInput input : required_inputs) {
+  std::array<std::optional<std::size_t>, kCoefficientCount> k_column;
+  std::array<bool, kCoefficientCount> required{};
+  for (const CoefficientId input : required_inputs) {
     required[static_cast<std::size_t>(input)] = true;
   }
-  for (const TerrainInput input : kAllInputs) {
+  for (const CoefficientId input : kAllInputs) {
     const auto i = static_cast<std::size_t>(input);
     k_column[i] = required[i] ? std::optional(table.requireColumn(inputName(input)))
                               : table.findColumn(inputName(input));
@@ -65,7 +65,7 @@ SampleSet sampleSetFromTable(const CsvTable& table,
   set.labels.reserve(table.rows.size() * label_columns.size());
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     Sample sample;
-    for (const TerrainInput input : kAllInputs) {
+    for (const CoefficientId input : kAllInputs) {
       const auto i = static_cast<std::size_t>(input);
       double value = nan;
       if (k_column[i]) {
@@ -91,7 +91,7 @@ SampleSet sampleSetFromTable(const CsvTable& table,
 }
 
 SampleSet loadSampleSet(const std::filesystem::path& path,
-                        const std::vector<TerrainInput>& required_inputs) {
+                        const std::vector<CoefficientId>& required_inputs) {
   return sampleSetFromTable(readCsvTable(path), required_inputs);
 }
 

@@ -9,7 +9,7 @@ namespace foothold {
 
 OnlineTerrainMap::OnlineTerrainMap(const ElevationMapParams& params, const GridGeometry& area,
                                    const Eigen::Vector2d& centre)
-    : map_(params, centre, area.origin), snapshot_(area), certainty_(area, 0.0) {
+    : map_(params, centre, area.origin), snapshot_(area) {
   if (area.rows <= 0 || area.cols <= 0) {
     throw InputError("online terrain map: the area must have at least one cell");
   }
@@ -51,22 +51,6 @@ int OnlineTerrainMap::integrateFootContact(const Eigen::Vector3d& contact_point,
 void OnlineTerrainMap::refresh() {
   if (pending_.isEmpty()) return;
   map_.mergeKnownInto(snapshot_, pending_);
-  // The certainty the selector reads, over the same cells.
-  const GridGeometry& g = area();
-  const auto first = [&](double lo, double origin, int count) {
-    return std::clamp(static_cast<int>(std::floor((lo - origin) / g.resolution)), 0, count);
-  };
-  const auto last = [&](double hi, double origin, int count) {
-    return std::clamp(static_cast<int>(std::ceil((hi - origin) / g.resolution)), -1, count - 1);
-  };
-  const int c0 = first(pending_.min().x(), g.origin.x(), g.cols);
-  const int c1 = last(pending_.max().x(), g.origin.x(), g.cols);
-  const int r0 = first(pending_.min().y(), g.origin.y(), g.rows);
-  const int r1 = last(pending_.max().y(), g.origin.y(), g.rows);
-  for (int r = r0; r <= r1; ++r) {
-    for (int c = c0; c <= c1; ++c)
-      certainty_(r, c) = snapshot_.certainty(r, c);
-  }
   pending_.setEmpty();
 }
 

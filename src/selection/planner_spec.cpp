@@ -29,11 +29,11 @@ std::unique_ptr<FootholdPlanner> makePlanner(const PlannerSpec& spec, std::uint6
     case PlannerSpec::Kind::kHeuristic:
       return std::make_unique<HeuristicPlanner>(spec.heuristic);
     case PlannerSpec::Kind::kLearned:
-      if (spec.model) return std::make_unique<SlipModelSelector>(spec.model, spec.selector);
+      if (spec.model) return std::make_unique<SlipModelPlanner>(spec.model, spec.selector);
       if (!spec.surface) {
         throw InputError("planner: the learned planner needs a decision surface or a slip model");
       }
-      return std::make_unique<FootholdSelector>(spec.surface, spec.selector);
+      return std::make_unique<SurfacePlanner>(spec.surface, spec.selector);
   }
   throw InputError("planner: unknown kind");
 }

@@ -77,7 +77,7 @@ class CertaintyTest {
 
  private:
   const GridGeometry& map_;
-  const Grid<double>* certainty_;
+  const CertaintyGrid* certainty_;
   const Grid<std::uint8_t>* inferred_;
   double min_certainty_;
 };

@@ -6,14 +6,16 @@
 #include <random>
 #include <string>
 
-#include "detail.hpp"
+#include "cell_shapes.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "portable_random.hpp"
 
 namespace foothold {
 namespace {
 
-using terrain_detail::uniform;
-using terrain_detail::uniform01;
+using portable_random::uniform;
+using portable_random::uniform01;
 
 constexpr int kMaxBlocks = 1000000;
 
@@ -54,8 +56,8 @@ BlockField generateBlockField(const GridGeometry& geometry, const BlockFieldPara
   BlockField field;
   field.heights = HeightGrid(geometry, 0.0);
 
-  const terrain_detail::ScatterArea area =
-      terrain_detail::scatterArea(geometry, 0.5 * params.side_max, params.coverage);
+  const cell_shapes::ScatterArea area =
+      cell_shapes::scatterArea(geometry, 0.5 * params.side_max, params.coverage);
   const Eigen::Vector2d& low = area.low;
   const Eigen::Vector2d& high = area.high;
   const std::size_t target = area.target_cells;
@@ -78,7 +80,7 @@ BlockField generateBlockField(const GridGeometry& geometry, const BlockFieldPara
     const double yaw = uniform(rng, 0.0, 0.5 * std::numbers::pi);
     block.yaw = rotated ? yaw : 0.0;
     block.centre = {uniform(rng, low.x(), high.x()), uniform(rng, low.y(), high.y())};
-    terrain_detail::forEachCellInRectangle(
+    cell_shapes::forEachCellInRectangle(
         geometry, block.centre, block.half_size, block.yaw, [&](int i, int j) {
           const std::size_t k = static_cast<std::size_t>(i) * geometry.cols + j;
           field.heights.values()[k] = std::max(field.heights.values()[k], block.height);

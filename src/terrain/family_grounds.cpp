@@ -9,8 +9,7 @@
 #include <tuple>
 #include <utility>
 
-#include "detail.hpp"
-#include "family_detail.hpp"
+#include "family_scenes.hpp"
 #include "foothold/core/angles.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/terrain/block_field.hpp"
@@ -21,8 +20,9 @@
 #include "foothold/terrain/stairs_terrain.hpp"
 #include "foothold/terrain/stepping_stones.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
+#include "portable_random.hpp"
 
-namespace foothold::family_detail {
+namespace foothold::family_scenes {
 namespace {
 
 // Stairs: the first riser stands 0.20 m ahead of the start, so the bottom
@@ -152,23 +152,23 @@ GridGeometry sceneGeometry() {
 }
 
 double ParameterDraw::uniform(std::string_view name, double low, double high) {
-  const double value = terrain_detail::uniform(rng_, low, high);
+  const double value = portable_random::uniform(rng_, low, high);
   record(name, value);
   return value;
 }
 
 int ParameterDraw::uniformInt(std::string_view name, int low, int high) {
-  const int value = terrain_detail::uniformInt(rng_, low, high);
+  const int value = portable_random::uniformInt(rng_, low, high);
   record(name, value);
   return value;
 }
 
 double ParameterDraw::raw(double low, double high) {
-  return terrain_detail::uniform(rng_, low, high);
+  return portable_random::uniform(rng_, low, high);
 }
 
 int ParameterDraw::choose(int low, int high) {
-  return terrain_detail::uniformInt(rng_, low, high);
+  return portable_random::uniformInt(rng_, low, high);
 }
 
 void ParameterDraw::record(std::string_view name, double value) {
@@ -203,4 +203,4 @@ FamilyGround drawFamilyGround(TerrainFamily family, ParameterDraw& draw,
                    "' has no ground of the common scene layout");
 }
 
-}  // namespace foothold::family_detail
+}  // namespace foothold::family_scenes

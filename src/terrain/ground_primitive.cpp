@@ -5,7 +5,7 @@
 #include <numbers>
 #include <string>
 
-#include "detail.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 
 namespace foothold {

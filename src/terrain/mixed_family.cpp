@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "family_detail.hpp"
+#include "family_scenes.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 
-namespace foothold::family_detail {
+namespace foothold::family_scenes {
 namespace {
 
 constexpr std::array kBandFamilies{TerrainFamily::kRough,      TerrainFamily::kStonesShallow,
@@ -86,4 +86,4 @@ HeightGrid drawMixedGround(ParameterDraw& draw, const GridGeometry& geometry) {
   return heights;
 }
 
-}  // namespace foothold::family_detail
+}  // namespace foothold::family_scenes

@@ -6,13 +6,15 @@
 #include <string>
 #include <unordered_map>
 
-#include "detail.hpp"
+#include "cell_shapes.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "portable_random.hpp"
 
 namespace foothold {
 namespace {
 
-using terrain_detail::uniform;
+using portable_random::uniform;
 
 constexpr int kPlacementAttempts = 10000;
 
@@ -84,8 +86,7 @@ PitField generatePitField(const GridGeometry& geometry, const PitFieldParams& pa
   geometry.validate();
   PitField field;
   field.heights = HeightGrid(geometry, 0.0);
-  const terrain_detail::ScatterArea area =
-      terrain_detail::scatterArea(geometry, 0.0, params.coverage);
+  const cell_shapes::ScatterArea area = cell_shapes::scatterArea(geometry, 0.0, params.coverage);
   const Eigen::Vector2d& low = area.low;
   const Eigen::Vector2d& high = area.high;
   const std::size_t target = area.target_cells;
@@ -108,11 +109,11 @@ PitField generatePitField(const GridGeometry& geometry, const PitFieldParams& pa
                        formatNumber(params.min_wall) + " m");
     }
     // Pits do not overlap, so every cell of this one is newly covered.
-    terrain_detail::forEachCellInEllipse(geometry, pit.centre, pit.radius, pit.radius, 0.0,
-                                         [&](int i, int j, double) {
-                                           field.heights(i, j) = -params.depth;
-                                           ++covered;
-                                         });
+    cell_shapes::forEachCellInEllipse(geometry, pit.centre, pit.radius, pit.radius, 0.0,
+                                      [&](int i, int j, double) {
+                                        field.heights(i, j) = -params.depth;
+                                        ++covered;
+                                      });
     bins.add(pit, field.pits.size());
     field.pits.push_back(pit);
   }

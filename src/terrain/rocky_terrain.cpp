@@ -8,13 +8,15 @@
 #include <random>
 #include <string>
 
-#include "detail.hpp"
+#include "cell_shapes.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "portable_random.hpp"
 
 namespace foothold {
 namespace {
 
-using terrain_detail::uniform;
+using portable_random::uniform;
 
 constexpr int kPlacementAttempts = 1000;
 constexpr int kMaxRocksPerClass = 10000;
@@ -74,11 +76,11 @@ bool placementAllows(const RockyTerrainParams& params, RockPlacement placement, 
 
 // z ← max(z, rock) over the rock's footprint.
 void drawRock(HeightGrid& grid, const Rock& rock) {
-  terrain_detail::forEachCellInEllipse(grid.geometry(), rock.centre, rock.semi_major,
-                                       rock.semi_minor, rock.yaw, [&](int i, int j, double rho2) {
-                                         grid(i, j) = std::max(grid(i, j),
-                                                               rock.height * std::sqrt(1.0 - rho2));
-                                       });
+  cell_shapes::forEachCellInEllipse(grid.geometry(), rock.centre, rock.semi_major, rock.semi_minor,
+                                    rock.yaw, [&](int i, int j, double rho2) {
+                                      grid(i, j) =
+                                          std::max(grid(i, j), rock.height * std::sqrt(1.0 - rho2));
+                                    });
 }
 
 }  // namespace

@@ -7,13 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "detail.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "portable_random.hpp"
 
 namespace foothold {
 namespace {
 
-using terrain_detail::uniform01;
+using portable_random::uniform01;
 
 // One octave: lattice values and the map from grid coordinates to lattice
 // coordinates.

@@ -7,13 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "detail.hpp"
+#include "cell_shapes.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "portable_random.hpp"
 
 namespace foothold {
 namespace {
 
-using terrain_detail::uniform;
+using portable_random::uniform;
 
 constexpr int kMaxRocks = 1000000;
 
@@ -51,8 +53,8 @@ HeightGrid generateRubbleTerrain(const GridGeometry& geometry, const RubbleParam
   std::mt19937_64 rng(seed);
   HeightGrid grid = generateRoughTerrain(geometry, params.ground, rng());
 
-  const terrain_detail::ScatterArea area =
-      terrain_detail::scatterArea(geometry, 0.5 * params.diameter_max, params.coverage);
+  const cell_shapes::ScatterArea area =
+      cell_shapes::scatterArea(geometry, 0.5 * params.diameter_max, params.coverage);
   const Eigen::Vector2d& low = area.low;
   const Eigen::Vector2d& high = area.high;
   const std::size_t target = area.target_cells;
@@ -70,13 +72,12 @@ HeightGrid generateRubbleTerrain(const GridGeometry& geometry, const RubbleParam
     const double yaw = uniform(rng, 0.0, std::numbers::pi);
     const double height = diameter * uniform(rng, params.height_ratio_min, params.height_ratio_max);
     const Eigen::Vector2d centre(uniform(rng, low.x(), high.x()), uniform(rng, low.y(), high.y()));
-    terrain_detail::forEachCellInEllipse(
-        geometry, centre, a, b, yaw, [&](int i, int j, double rho2) {
-          const std::size_t k = static_cast<std::size_t>(i) * geometry.cols + j;
-          grid.values()[k] = std::max(grid.values()[k], height * std::sqrt(1.0 - rho2));
-          covered_count += covered[k] == 0 ? 1 : 0;
-          covered[k] = 1;
-        });
+    cell_shapes::forEachCellInEllipse(geometry, centre, a, b, yaw, [&](int i, int j, double rho2) {
+      const std::size_t k = static_cast<std::size_t>(i) * geometry.cols + j;
+      grid.values()[k] = std::max(grid.values()[k], height * std::sqrt(1.0 - rho2));
+      covered_count += covered[k] == 0 ? 1 : 0;
+      covered[k] = 1;
+    });
   }
   return grid;
 }

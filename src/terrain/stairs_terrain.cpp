@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "detail.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 

@@ -5,13 +5,14 @@
 #include <random>
 #include <string>
 
-#include "detail.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "portable_random.hpp"
 
 namespace foothold {
 namespace {
 
-using terrain_detail::uniform;
+using portable_random::uniform;
 
 void requireLength(double value, double high, const char* what) {
   if (!std::isfinite(value) || value <= 0.0 || value > high) {

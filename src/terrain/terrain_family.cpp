@@ -5,7 +5,7 @@
 #include <random>
 #include <string>
 
-#include "family_detail.hpp"
+#include "family_scenes.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/terrain/rocky_terrain.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
@@ -13,7 +13,7 @@
 namespace foothold {
 namespace {
 
-using family_detail::ParameterDraw;
+using family_scenes::ParameterDraw;
 
 // The paper's rocky walk (rocky_terrain.hpp, paperRockyPath) in walk-path syntax.
 constexpr std::string_view kRockyPath = "forward 0.5; left 0.06; turn 45; forward 0.1";
@@ -114,9 +114,9 @@ FamilyScene generateFamilyScene(TerrainFamily family, std::uint64_t seed) {
     std::mt19937_64 rng(sceneSeed(family, seed));
     ParameterDraw draw(rng, scene.parameters);
     scene.heights =
-        family_detail::drawFamilyGround(family, draw, family_detail::sceneGeometry()).heights;
-    scene.start = {family_detail::kStartX, family_detail::kStartY, 0.0};
-    scene.path = std::string(family_detail::kStraightPath);
+        family_scenes::drawFamilyGround(family, draw, family_scenes::sceneGeometry()).heights;
+    scene.start = {family_scenes::kStartX, family_scenes::kStartY, 0.0};
+    scene.path = std::string(family_scenes::kStraightPath);
   }
   scene.family = family;
   scene.seed = seed;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "detail.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/terrain/ground_primitive.hpp"
 #include "foothold/terrain/rocky_terrain.hpp"

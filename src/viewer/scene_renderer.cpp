@@ -374,7 +374,7 @@ RecordedFrame interpolateFrame(const WalkRecording& recording, double time) {
   return out;
 }
 
-struct SceneRenderer::Gl {
+struct SceneRenderer::GpuScene {
   GLuint program = 0;
   GLint u_view_proj = -1, u_model = -1, u_normal_matrix = -1, u_colour = -1, u_vertex_colour = -1,
         u_light_dir = -1, u_ambient = -1, u_checker = -1;
@@ -430,7 +430,7 @@ struct SceneRenderer::Gl {
   void buildOverlay(const WalkRecording& recording, double time, const SceneLayers& layers);
 };
 
-void SceneRenderer::Gl::buildTerrain(const WalkRecording& recording) {
+void SceneRenderer::GpuScene::buildTerrain(const WalkRecording& recording) {
   heights = recording.terrain;
   geometry = heights.geometry();
   const int rows = geometry.rows, cols = geometry.cols;
@@ -517,7 +517,7 @@ void SceneRenderer::Gl::buildTerrain(const WalkRecording& recording) {
   uploadColours(ColourLayer::kHeight);
 }
 
-void SceneRenderer::Gl::buildChunks(std::size_t n_grid) {
+void SceneRenderer::GpuScene::buildChunks(std::size_t n_grid) {
   const int rows = geometry.rows, cols = geometry.cols;
   terrain_indices.clear();
   chunks.clear();
@@ -580,8 +580,8 @@ void SceneRenderer::Gl::buildChunks(std::size_t n_grid) {
   }
 }
 
-void SceneRenderer::Gl::drawTerrain(const OrbitCamera& camera, const Eigen::Matrix4f& view_proj,
-                                    int height_px) const {
+void SceneRenderer::GpuScene::drawTerrain(const OrbitCamera& camera,
+                                          const Eigen::Matrix4f& view_proj, int height_px) const {
   glBindVertexArray(terrain.vao);
   const Eigen::Vector3f eye = camera.eye().cast<float>();
   // Pixels per metre at unit distance.
@@ -611,7 +611,7 @@ void SceneRenderer::Gl::drawTerrain(const OrbitCamera& camera, const Eigen::Matr
   }
 }
 
-void SceneRenderer::Gl::uploadColours(ColourLayer layer) {
+void SceneRenderer::GpuScene::uploadColours(ColourLayer layer) {
   const auto& colours = layer_colours[static_cast<std::size_t>(layer)];
   for (std::size_t i = 0; i < terrain_vertices.size(); ++i) {
     const Eigen::Vector3f& c = colours[i % colours.size()];  // the skirt copy too
@@ -623,8 +623,8 @@ void SceneRenderer::Gl::uploadColours(ColourLayer layer) {
   uploaded = layer;
 }
 
-void SceneRenderer::Gl::buildOverlay(const WalkRecording& recording, double time,
-                                     const SceneLayers& layers) {
+void SceneRenderer::GpuScene::buildOverlay(const WalkRecording& recording, double time,
+                                           const SceneLayers& layers) {
   std::vector<Vertex>& v = scratch_vertices;
   std::vector<std::uint32_t>& idx = scratch_indices;
   v.clear();
@@ -699,8 +699,8 @@ void SceneRenderer::Gl::buildOverlay(const WalkRecording& recording, double time
   overlay.upload(v, idx, GL_DYNAMIC_DRAW);
 }
 
-SceneRenderer::SceneRenderer(const WalkRecording& recording) : gl_(std::make_unique<Gl>()) {
-  Gl& g = *gl_;
+SceneRenderer::SceneRenderer(const WalkRecording& recording) : gpu_(std::make_unique<GpuScene>()) {
+  GpuScene& g = *gpu_;
   const GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
   const GLuint fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
   g.program = glCreateProgram();
@@ -728,19 +728,19 @@ SceneRenderer::SceneRenderer(const WalkRecording& recording) : gl_(std::make_uni
 }
 
 SceneRenderer::~SceneRenderer() {
-  Gl& g = *gl_;
+  GpuScene& g = *gpu_;
   for (Mesh* m : {&g.terrain, &g.box, &g.sphere, &g.cylinder, &g.cone, &g.overlay})
     m->release();
   if (g.program != 0) glDeleteProgram(g.program);
 }
 
 bool SceneRenderer::hasLayer(ColourLayer layer) const noexcept {
-  return gl_->has_layer[static_cast<std::size_t>(layer)];
+  return gpu_->has_layer[static_cast<std::size_t>(layer)];
 }
 
 void SceneRenderer::draw(const WalkRecording& recording, double time, const OrbitCamera& camera,
                          const SceneLayers& layers, int width_px, int height_px) {
-  Gl& g = *gl_;
+  GpuScene& g = *gpu_;
   glViewport(0, 0, width_px, height_px);
   glClearColor(kClearColour.x(), kClearColour.y(), kClearColour.z(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "foothold/control/planner_foothold_provider.hpp"
+#include "foothold/control/planner_foothold_source.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/trunk_pose.hpp"
 #include "foothold/selection/baseline_planners.hpp"
@@ -96,10 +96,10 @@ TEST(ChooseStandingPoseTest, OnFlatGroundItIsTheNominalStance) {
   const GaitParams gait;
   const HeightGrid ground = flatGround();
   NominalPlanner planner;
-  PlannerFootholdProvider provider(model, planner, ground);
+  PlannerFootholdSource source(model, planner, ground);
   StartAreaParams area;
   area.drop = 0.001;
-  const StandingPose pose = chooseStandingPose(model, gait, provider, {0.5, 0.5}, 0.0, area);
+  const StandingPose pose = chooseStandingPose(model, gait, source, {0.5, 0.5}, 0.0, area);
   EXPECT_NEAR((pose.trunk_pose.translation().head<2>() - Eigen::Vector2d(0.5, 0.5)).norm(), 0.0,
               1e-12);
   EXPECT_NEAR(pose.trunk_height, model.stance().trunk_height, 1e-12);
@@ -126,16 +126,16 @@ TEST(ChooseStandingPoseTest, TheHeuristicKeepsAFootOutOfATrenchUnderItsNominalFo
   const Eigen::Vector2d lf = start + model.nominalFootInTrunk(0, 0.04).head<2>();
   setBox(ground, lf.x() - 0.01, lf.x() + 0.01, 0.0, 1.0, -0.06);
   HeuristicPlanner heuristic;
-  PlannerFootholdProvider provider(model, heuristic, ground);
-  const StandingPose pose = chooseStandingPose(model, gait, provider, start, 0.0);
+  PlannerFootholdSource source(model, heuristic, ground);
+  const StandingPose pose = chooseStandingPose(model, gait, source, start, 0.0);
   for (int l = 0; l < kLegCount; ++l) {
     EXPECT_NEAR(pose.footholds[static_cast<std::size_t>(l)].z(), 0.0, 1e-12) << legName(l);
   }
   expectFeetOnFootholds(model, pose, StartAreaParams{}.drop);
   // The nominal planner stands in it: the trench is a foothold like any other.
   NominalPlanner nominal;
-  PlannerFootholdProvider nominal_provider(model, nominal, ground);
-  const StandingPose in_trench = chooseStandingPose(model, gait, nominal_provider, start, 0.0);
+  PlannerFootholdSource nominal_source(model, nominal, ground);
+  const StandingPose in_trench = chooseStandingPose(model, gait, nominal_source, start, 0.0);
   EXPECT_NEAR(in_trench.footholds[0].z(), -0.06, 1e-12);
 }
 
@@ -145,8 +145,8 @@ TEST(ChooseStandingPoseTest, TheTrunkStandsClearOfABlockUnderIt) {
   HeightGrid ground = flatGround();
   setBox(ground, 0.45, 0.55, 0.47, 0.53, 0.035);  // 3.5 cm block under the trunk
   NominalPlanner planner;
-  PlannerFootholdProvider provider(model, planner, ground);
-  const StandingPose pose = chooseStandingPose(model, gait, provider, {0.5, 0.5}, 0.0);
+  PlannerFootholdSource source(model, planner, ground);
+  const StandingPose pose = chooseStandingPose(model, gait, source, {0.5, 0.5}, 0.0);
   const double underside =
       pose.trunk_pose.translation().z() - StartAreaParams{}.drop - 0.5 * model.trunk().size.z();
   EXPECT_NEAR(underside, 0.035 + gait.trunk_terrain_clearance, 1e-9);
@@ -160,8 +160,8 @@ TEST(ChooseStandingPoseTest, MovesWithinTheStartAreaWhenTheStartItselfHasNoPose)
   // A 3 cm wide post, 9 cm high, right under the requested trunk centre.
   setBox(ground, 0.485, 0.515, 0.485, 0.515, 0.09);
   NominalPlanner planner;
-  PlannerFootholdProvider provider(model, planner, ground);
-  const StandingPose pose = chooseStandingPose(model, gait, provider, {0.5, 0.5}, 0.0);
+  PlannerFootholdSource source(model, planner, ground);
+  const StandingPose pose = chooseStandingPose(model, gait, source, {0.5, 0.5}, 0.0);
   const Eigen::Vector2d stood = pose.trunk_pose.translation().head<2>();
   EXPECT_GT((stood - Eigen::Vector2d(0.5, 0.5)).norm(), 0.01);
   EXPECT_LE((stood - Eigen::Vector2d(0.5, 0.5)).norm(), StartAreaParams{}.radius + 1e-12);
@@ -174,9 +174,9 @@ TEST(ChooseStandingPoseTest, SaysWhyWhenNoPoseExists) {
   HeightGrid ground = flatGround();
   setBox(ground, 0.3, 0.7, 0.4, 0.6, 0.12);  // a plinth taller than any clearance
   NominalPlanner planner;
-  PlannerFootholdProvider provider(model, planner, ground);
+  PlannerFootholdSource source(model, planner, ground);
   try {
-    (void)chooseStandingPose(model, gait, provider, {0.5, 0.5}, 0.0);
+    (void)chooseStandingPose(model, gait, source, {0.5, 0.5}, 0.0);
     FAIL() << "expected StartPoseError";
   } catch (const StartPoseError& e) {
     EXPECT_NE(std::string(e.what()).find("trunk would touch the terrain"), std::string::npos)
@@ -184,16 +184,16 @@ TEST(ChooseStandingPoseTest, SaysWhyWhenNoPoseExists) {
   }
   HeightGrid unknown = flatGround();
   setBox(unknown, 0.0, 1.0, 0.0, 1.0, std::nan(""));
-  PlannerFootholdProvider unknown_provider(model, planner, unknown);
+  PlannerFootholdSource unknown_source(model, planner, unknown);
   try {
-    (void)chooseStandingPose(model, gait, unknown_provider, {0.5, 0.5}, 0.0);
+    (void)chooseStandingPose(model, gait, unknown_source, {0.5, 0.5}, 0.0);
     FAIL() << "expected StartPoseError";
   } catch (const StartPoseError& e) {
     EXPECT_NE(std::string(e.what()).find("no terrain under leg"), std::string::npos) << e.what();
   }
   StartAreaParams bad;
   bad.step = 0.0;
-  EXPECT_THROW((void)chooseStandingPose(model, gait, provider, {0.5, 0.5}, 0.0, bad), InputError);
+  EXPECT_THROW((void)chooseStandingPose(model, gait, source, {0.5, 0.5}, 0.0, bad), InputError);
 }
 
 }  // namespace

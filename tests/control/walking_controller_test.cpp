@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "foothold/control/foothold_provider.hpp"
+#include "foothold/control/foothold_source.hpp"
 #include "foothold/control/kinematic_robot.hpp"
 #include "foothold/control/standing_pose.hpp"
 #include "foothold/core/angles.hpp"
@@ -31,11 +31,11 @@ Ground flatGround() {
   return [](const Eigen::Vector2d&) { return 0.0; };
 }
 
-// A provider over an analytic ground: the nominal foothold, accepted when
+// A source over an analytic ground: the nominal foothold, accepted when
 // `accept` says so and the leg reaches it; records every request.
-class TestProvider final : public FootholdProvider {
+class TestSource final : public FootholdSource {
  public:
-  TestProvider(const HexapodModel& model, Ground ground)
+  TestSource(const HexapodModel& model, Ground ground)
       : model_(&model), ground_(std::move(ground)) {}
   [[nodiscard]] std::string_view name() const noexcept override { return "test"; }
   ProvidedFoothold choose(const FootholdRequest& request) override {
@@ -60,7 +60,7 @@ class TestProvider final : public FootholdProvider {
   std::vector<FootholdRequest> requests;
   std::vector<double> request_times;
   double now = 0.0;
-  // What the provider believes the terrain is (may differ from the ground).
+  // What the source believes the terrain is (may differ from the ground).
   Ground map_height = [](const Eigen::Vector2d&) { return 0.0; };
 
  private:
@@ -78,19 +78,19 @@ struct WalkLog {
 
 // Runs the controller on a kinematic robot standing at (0.5, 0.5), facing +x.
 WalkLog walk(const HexapodModel& model, const GaitParams& gait, const std::vector<BodyStep>& plan,
-             TestProvider& provider, const Ground& ground,
+             TestSource& source, const Ground& ground,
              const std::function<void(const RobotSensors&)>& watch = {},
              const std::function<void(const RobotSensors&, const WalkingController&)>&
                  watch_controller = {}) {
   KinematicRobot robot(model, ground);
   const StandingPose start = standingPose(model, ground, {0.5, 0.5}, 0.0, 0.04, 0.0);
   WalkLog log;
-  log.controller = std::make_unique<WalkingController>(model, gait, plan, provider);
+  log.controller = std::make_unique<WalkingController>(model, gait, plan, source);
   WalkingController* controller = log.controller.get();
   controller->start(robot.set(start.trunk_pose, start.joints));
   const double limit = controller->durationBound();
   while (!controller->finished() && robot.sensors().time < limit) {
-    provider.now = robot.sensors().time;
+    source.now = robot.sensors().time;
     const RobotCommand& command = controller->update(robot.sensors());
     for (const GaitEvent& e : controller->events())
       log.events.push_back(e);
@@ -111,8 +111,8 @@ std::vector<BodyStep> forward(double distance, const GaitParams& gait) {
 TEST(WalkingControllerTest, WalksThePathOnFlatGround) {
   const HexapodModel model;
   const GaitParams gait;
-  TestProvider provider(model, flatGround());
-  const WalkLog log = walk(model, gait, forward(0.2, gait), provider, flatGround());
+  TestSource source(model, flatGround());
+  const WalkLog log = walk(model, gait, forward(0.2, gait), source, flatGround());
   const WalkingController* controller = log.controller.get();
   ASSERT_TRUE(log.finished);
   // With a perfect robot the trunk ends exactly where the path says.
@@ -130,8 +130,8 @@ TEST(WalkingControllerTest, WalksThePathOnFlatGround) {
 TEST(WalkingControllerTest, TripodsAlternateAndEveryLiftOffIsFollowedByATouchDown) {
   const HexapodModel model;
   const GaitParams gait;
-  TestProvider provider(model, flatGround());
-  const WalkLog log = walk(model, gait, forward(0.2, gait), provider, flatGround());
+  TestSource source(model, flatGround());
+  const WalkLog log = walk(model, gait, forward(0.2, gait), source, flatGround());
   ASSERT_TRUE(log.finished);
   std::array<int, kLegCount> lift_offs{};
   std::array<bool, kLegCount> airborne{};
@@ -173,8 +173,8 @@ TEST(WalkingControllerTest, TripodsAlternateAndEveryLiftOffIsFollowedByATouchDow
 TEST(WalkingControllerTest, IntendedStanceMotionIsOneBodyStep) {
   const HexapodModel model;
   const GaitParams gait;
-  TestProvider provider(model, flatGround());
-  const WalkLog log = walk(model, gait, forward(0.2, gait), provider, flatGround());
+  TestSource source(model, flatGround());
+  const WalkLog log = walk(model, gait, forward(0.2, gait), source, flatGround());
   // Stances that carried the trunk through a full body step (0.04 m) —
   // those between the first and the last lift-off of the walking phase.
   int full = 0;
@@ -192,10 +192,10 @@ TEST(WalkingControllerTest, IntendedStanceMotionIsOneBodyStep) {
 TEST(WalkingControllerTest, TurnsAndSidestepsByTheCommandedAmounts) {
   const HexapodModel model;
   const GaitParams gait;
-  TestProvider provider(model, flatGround());
+  TestSource source(model, flatGround());
   const std::vector<PathSegment> path = {{PathSegment::Kind::kLateral, 0.06},
                                          {PathSegment::Kind::kTurn, 45.0 * kRadiansPerDegree}};
-  const WalkLog log = walk(model, gait, planBodySteps(path, gait), provider, flatGround());
+  const WalkLog log = walk(model, gait, planBodySteps(path, gait), source, flatGround());
   const WalkingController* controller = log.controller.get();
   ASSERT_TRUE(log.finished);
   const Eigen::Isometry3d& pose = controller->commandedTrunkPose();
@@ -210,10 +210,10 @@ TEST(WalkingControllerTest, SwingFootSearchesDownForLowerGround) {
   const GaitParams gait;
   // The map says flat; the real ground ahead of x = 0.62 is 2 cm lower.
   const Ground ground = [](const Eigen::Vector2d& xy) { return xy.x() > 0.62 ? -0.02 : 0.0; };
-  TestProvider provider(model, ground);
+  TestSource source(model, ground);
   double lowest = 1.0;
   const WalkLog log =
-      walk(model, gait, forward(0.08, gait), provider, ground, [&lowest](const RobotSensors& s) {
+      walk(model, gait, forward(0.08, gait), source, ground, [&lowest](const RobotSensors& s) {
         for (const Eigen::Vector3d& foot : s.foot_position) {
           if (foot.x() > 0.63) lowest = std::min(lowest, foot.z());
         }
@@ -235,8 +235,8 @@ TEST(WalkingControllerTest, SearchEndsAtTheMaximumReachDepth) {
   const GaitParams gait;
   // A pit far deeper than max_reach_depth just ahead of the front feet.
   const Ground ground = [](const Eigen::Vector2d& xy) { return xy.x() > 0.645 ? -0.3 : 0.0; };
-  TestProvider provider(model, ground);
-  const WalkLog log = walk(model, gait, forward(0.04, gait), provider, ground);
+  TestSource source(model, ground);
+  const WalkLog log = walk(model, gait, forward(0.04, gait), source, ground);
   ASSERT_TRUE(log.finished);
   int no_contact = 0;
   for (const GaitEvent& e : log.events) {
@@ -248,9 +248,9 @@ TEST(WalkingControllerTest, SearchEndsAtTheMaximumReachDepth) {
 TEST(WalkingControllerTest, NoAcceptableFootholdIsReportedAndTheNominalOneUsed) {
   const HexapodModel model;
   const GaitParams gait;
-  TestProvider provider(model, flatGround());
-  provider.accept = [](const FootholdRequest&) { return false; };
-  const WalkLog log = walk(model, gait, forward(0.08, gait), provider, flatGround());
+  TestSource source(model, flatGround());
+  source.accept = [](const FootholdRequest&) { return false; };
+  const WalkLog log = walk(model, gait, forward(0.08, gait), source, flatGround());
   const WalkingController* controller = log.controller.get();
   ASSERT_TRUE(log.finished);
   int touchdowns = 0;
@@ -263,19 +263,19 @@ TEST(WalkingControllerTest, NoAcceptableFootholdIsReportedAndTheNominalOneUsed) 
   EXPECT_EQ(controller->stepsNotAchievable(), touchdowns);
   EXPECT_EQ(controller->commandedTrunkHeight(), 0.04);  // nothing helped: unchanged
   // Every candidate trunk height was tried before giving up.
-  EXPECT_GT(provider.requests.size(), static_cast<std::size_t>(3 * touchdowns));
+  EXPECT_GT(source.requests.size(), static_cast<std::size_t>(3 * touchdowns));
 }
 
 TEST(WalkingControllerTest, RaisesTheTrunkWhenOnlyAHigherTrunkFindsFootholds) {
   const HexapodModel model;
   const GaitParams gait;
-  TestProvider provider(model, flatGround());
+  TestSource source(model, flatGround());
   // Footholds are acceptable only with the trunk at 6 cm clearance or more.
   const double needed = model.trunkOriginHeight(0.06) - 1e-9;
-  provider.accept = [needed](const FootholdRequest& r) {
+  source.accept = [needed](const FootholdRequest& r) {
     return r.trunk_at_touchdown.translation().z() >= needed;
   };
-  const WalkLog log = walk(model, gait, forward(0.08, gait), provider, flatGround());
+  const WalkLog log = walk(model, gait, forward(0.08, gait), source, flatGround());
   const WalkingController* controller = log.controller.get();
   ASSERT_TRUE(log.finished);
   EXPECT_EQ(controller->stepsNotAchievable(), 0);
@@ -287,14 +287,14 @@ TEST(WalkingControllerTest, RaisesTheTrunkWhenOnlyAHigherTrunkFindsFootholds) {
 TEST(WalkingControllerTest, MovesTheFootToTheChosenFootholdAfterTheSwing) {
   const HexapodModel model;
   const GaitParams gait;
-  TestProvider provider(model, flatGround());
-  provider.offset = Eigen::Vector3d(0.02, -0.015, 0.0);  // the "best" cell is off-nominal
-  const WalkLog log = walk(model, gait, forward(0.08, gait), provider, flatGround());
+  TestSource source(model, flatGround());
+  source.offset = Eigen::Vector3d(0.02, -0.015, 0.0);  // the "best" cell is off-nominal
+  const WalkLog log = walk(model, gait, forward(0.08, gait), source, flatGround());
   ASSERT_TRUE(log.finished);
   std::size_t request = 0;
   for (const GaitEvent& e : log.events) {
     if (e.kind != GaitEvent::Kind::kTouchDown) continue;
-    // The foot went to the provider's point, not to the nominal one.
+    // The foot went to the source's point, not to the nominal one.
     EXPECT_NEAR(e.target.x(), e.foothold.position.x(), 1e-9);
     EXPECT_NEAR(e.target.y(), e.foothold.position.y(), 1e-9);
     ++request;
@@ -306,12 +306,12 @@ TEST(WalkingControllerTest, EndOfSwingTimingSearchesAfterTheTransfer) {
   const HexapodModel model;
   GaitParams gait;
   gait.select_at = FootholdTiming::kEndOfSwing;
-  TestProvider provider(model, flatGround());
-  const WalkLog log = walk(model, gait, forward(0.04, gait), provider, flatGround());
+  TestSource source(model, flatGround());
+  const WalkLog log = walk(model, gait, forward(0.04, gait), source, flatGround());
   ASSERT_TRUE(log.finished);
   // The first search happens at the end of the first transfer.
-  ASSERT_FALSE(provider.request_times.empty());
-  EXPECT_NEAR(provider.request_times.front(), gait.stand_time + 0.5 * gait.cycle_time, 0.005);
+  ASSERT_FALSE(source.request_times.empty());
+  EXPECT_NEAR(source.request_times.front(), gait.stand_time + 0.5 * gait.cycle_time, 0.005);
 }
 
 TEST(WalkingControllerTest, BeforeSwingTimingSearchesFirstAndClearsTheMappedTerrain) {
@@ -320,21 +320,20 @@ TEST(WalkingControllerTest, BeforeSwingTimingSearchesFirstAndClearsTheMappedTerr
   gait.select_at = FootholdTiming::kBeforeSwing;
   // A 1.5 cm ridge across the path of the feet, known to the map but not
   // to the ground (so the feet are never stopped by it).
-  TestProvider provider(model, flatGround());
-  provider.map_height = [](const Eigen::Vector2d& xy) {
+  TestSource source(model, flatGround());
+  source.map_height = [](const Eigen::Vector2d& xy) {
     return std::abs(xy.x() - 0.655) < 0.005 ? 0.015 : 0.0;
   };
   double max_z = -1.0;
-  const WalkLog log = walk(model, gait, forward(0.04, gait), provider, flatGround(),
-                           [&max_z](const RobotSensors& s) {
-                             for (const Eigen::Vector3d& foot : s.foot_position) {
-                               if (std::abs(foot.x() - 0.655) < 0.005)
-                                 max_z = std::max(max_z, foot.z());
-                             }
-                           });
+  const WalkLog log =
+      walk(model, gait, forward(0.04, gait), source, flatGround(), [&max_z](const RobotSensors& s) {
+        for (const Eigen::Vector3d& foot : s.foot_position) {
+          if (std::abs(foot.x() - 0.655) < 0.005) max_z = std::max(max_z, foot.z());
+        }
+      });
   ASSERT_TRUE(log.finished);
-  ASSERT_FALSE(provider.request_times.empty());
-  EXPECT_NEAR(provider.request_times.front(), gait.stand_time, 0.005);
+  ASSERT_FALSE(source.request_times.empty());
+  EXPECT_NEAR(source.request_times.front(), gait.stand_time, 0.005);
   // Feet crossing the ridge pass above it with the foot sphere.
   EXPECT_GT(max_z, 0.015 + model.leg().foot.radius);
 }
@@ -354,14 +353,14 @@ double steppingStones(const Eigen::Vector2d& xy) {
 // walk over stepping stones.
 double lowestSwingEndClearance(const GaitParams& gait, double radius) {
   const HexapodModel model;
-  TestProvider provider(model, steppingStones);
-  provider.map_height = steppingStones;
+  TestSource source(model, steppingStones);
+  source.map_height = steppingStones;
   std::array<LegPhase, kLegCount> phase{};
   phase.fill(LegPhase::kStance);
   double lowest = std::numeric_limits<double>::infinity();
   int swing_ends = 0;
   const WalkLog log =
-      walk(model, gait, forward(0.16, gait), provider, steppingStones, {},
+      walk(model, gait, forward(0.16, gait), source, steppingStones, {},
            [&](const RobotSensors& s, const WalkingController& c) {
              for (int l = 0; l < kLegCount; ++l) {
                const auto ls = static_cast<std::size_t>(l);
@@ -406,25 +405,25 @@ TEST(WalkingControllerTest, OptionallyKeepsTheTrunkClearOfTheTerrainUnderIt) {
   GaitParams gait;
   gait.trunk_terrain_clearance = 0.01;
   // A 6 cm block under the trunk's path, between the feet; the feet never touch it.
-  TestProvider provider(model, flatGround());
-  provider.map_height = [](const Eigen::Vector2d& xy) {
+  TestSource source(model, flatGround());
+  source.map_height = [](const Eigen::Vector2d& xy) {
     return std::abs(xy.x() - 0.56) < 0.02 && std::abs(xy.y() - 0.5) < 0.02 ? 0.06 : 0.0;
   };
-  const WalkLog log = walk(model, gait, forward(0.12, gait), provider, flatGround());
+  const WalkLog log = walk(model, gait, forward(0.12, gait), source, flatGround());
   ASSERT_TRUE(log.finished);
   // The trunk rose over the block: underside ≥ block + clearance while over it.
   const double needed = 0.06 + 0.01 + 0.5 * model.trunk().size.z();
   EXPECT_GE(log.max_trunk_z, needed - 1e-9);
   gait.trunk_terrain_clearance = 0.0;
-  const WalkLog plain = walk(model, gait, forward(0.12, gait), provider, flatGround());
+  const WalkLog plain = walk(model, gait, forward(0.12, gait), source, flatGround());
   EXPECT_LT(plain.max_trunk_z, model.trunkOriginHeight(0.04) + 1e-3);
 }
 
 TEST(WalkingControllerTest, StandsStillForAnEmptyPlan) {
   const HexapodModel model;
   const GaitParams gait;
-  TestProvider provider(model, flatGround());
-  const WalkLog log = walk(model, gait, {}, provider, flatGround());
+  TestSource source(model, flatGround());
+  const WalkLog log = walk(model, gait, {}, source, flatGround());
   EXPECT_TRUE(log.finished);
   EXPECT_TRUE(log.events.empty());
   EXPECT_NEAR(log.time, 2.0 * gait.stand_time, 0.01);
@@ -433,12 +432,12 @@ TEST(WalkingControllerTest, StandsStillForAnEmptyPlan) {
 TEST(WalkingControllerTest, RejectsBadUse) {
   const HexapodModel model;
   GaitParams gait;
-  TestProvider provider(model, flatGround());
-  WalkingController controller(model, gait, {}, provider);
+  TestSource source(model, flatGround());
+  WalkingController controller(model, gait, {}, source);
   EXPECT_THROW((void)controller.update(RobotSensors{}), std::logic_error);
   gait.trunk_height = 0.2;  // above the robot's maximum
-  EXPECT_THROW(WalkingController(model, gait, {}, provider), InputError);
-  EXPECT_THROW(WalkingController(model, GaitParams{}, {{std::nan(""), 0.0, 0.0}}, provider),
+  EXPECT_THROW(WalkingController(model, gait, {}, source), InputError);
+  EXPECT_THROW(WalkingController(model, GaitParams{}, {{std::nan(""), 0.0, 0.0}}, source),
                InputError);
 }
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/experiments_test_support.hpp"
+#include "support/collection_test_support.hpp"
 
 namespace foothold {
 namespace {

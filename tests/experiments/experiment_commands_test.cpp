@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/experiments_test_support.hpp"
+#include "support/collection_test_support.hpp"
 
 namespace foothold {
 namespace {

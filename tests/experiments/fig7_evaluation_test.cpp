@@ -10,8 +10,8 @@
 #include <random>
 #include <string>
 
-#include "experiments/experiments_test_support.hpp"
 #include "foothold/core/error.hpp"
+#include "support/collection_test_support.hpp"
 
 namespace foothold {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "experiments/experiments_test_support.hpp"
-#include "foothold/experiments/sample_files.hpp"
+#include "foothold/harness/sample_files.hpp"
+#include "support/collection_test_support.hpp"
 
 namespace foothold {
 namespace {

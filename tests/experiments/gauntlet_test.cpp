@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "experiments/experiments_test_support.hpp"
 #include "foothold/core/error.hpp"
+#include "support/collection_test_support.hpp"
 
 namespace foothold {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <fstream>
 
-#include "experiments/experiments_test_support.hpp"
+#include "support/collection_test_support.hpp"
 
 namespace foothold {
 namespace {

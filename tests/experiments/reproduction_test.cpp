@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/experiments_test_support.hpp"
+#include "support/collection_test_support.hpp"
 
 namespace foothold {
 namespace {

@@ -9,8 +9,8 @@
 
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/model_training.hpp"
-#include "foothold/experiments/walk_run.hpp"
-#include "foothold/selection/slip_model_selector.hpp"
+#include "foothold/harness/walk_run.hpp"
+#include "foothold/selection/slip_model_planner.hpp"
 
 namespace foothold {
 namespace {
@@ -34,7 +34,7 @@ TEST(ShippedModel, LoadsWithItsValidationAndProvenance) {
   EXPECT_EQ(model.provenance().data_digest.rfind("fnv1a64:", 0), 0U);
   EXPECT_EQ(model.inputNames(), defaultModelInputs());
   // Every input is one the selector computes.
-  EXPECT_NO_THROW(SlipModelSelector(std::make_shared<const SlipModel>(model)));
+  EXPECT_NO_THROW(SlipModelPlanner(std::make_shared<const SlipModel>(model)));
 }
 
 TEST(ShippedModel, IsThePlannerNamedLearned) {

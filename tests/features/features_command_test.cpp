@@ -196,10 +196,10 @@ TEST_F(FeaturesCommandTest, DescriptorsAddNamedColumnsThatMatchTheLibrary) {
       << output;
 
   const HeightGrid expected = expectedMap(csv, {0.1, -0.2});
-  Grid<double> certainty(expected.geometry());
+  CertaintyGrid certainty(expected.geometry());
   for (int i = 0; i < kRows; ++i)
     for (int j = 0; j < kCols; ++j)
-      certainty(i, j) = i + j;
+      certainty(i, j) = static_cast<std::uint8_t>(i + j);
   DescriptorWorkspace workspace;
   DescriptorBlock d;
   computeDescriptorMap(expected, &certainty, {}, workspace, d);

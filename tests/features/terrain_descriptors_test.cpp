@@ -283,14 +283,14 @@ TEST(TerrainDescriptorsTest, UnknownHeightsAndBorders) {
 
 TEST(TerrainDescriptorsTest, CertaintyComesFromTheGridAndIsZeroWhenUnknown) {
   const HeightGrid map = makeMap(9, 9, [](double, double) { return 0.0; });
-  Grid<double> certainty(map.geometry(), 3.0);
-  certainty(4, 5) = kNaN;
+  CertaintyGrid certainty(map.geometry(), 3);
+  certainty(4, 5) = 0;
   EXPECT_EQ(get(computeDescriptors(map, &certainty, {4, 4}), D::kCertainty), 3.0);
   EXPECT_EQ(get(computeDescriptors(map, &certainty, {4, 5}), D::kCertainty), 0.0);
   EXPECT_EQ(get(computeDescriptors(map, nullptr, {4, 4}), D::kCertainty), 0.0);
   GridGeometry other = map.geometry();
   other.cols = 10;
-  const Grid<double> wrong(other, 1.0);
+  const CertaintyGrid wrong(other, 1);
   EXPECT_THROW((void)computeDescriptors(map, &wrong, {4, 4}), InputError);
   DescriptorWorkspace ws;
   DescriptorBlock block;
@@ -333,9 +333,9 @@ TEST(TerrainDescriptorsTest, BlockAndMapEqualThePerCellFunctionBitForBit) {
     const int rows = std::uniform_int_distribution<int>(1, 50)(rng);
     const int cols = std::uniform_int_distribution<int>(1, 70)(rng);
     const HeightGrid map = randomMap(rows, cols, rng, trial % 3 == 0 ? 0.0 : 0.05);
-    Grid<double> certainty(map.geometry());
-    for (double& c : certainty.values())
-      c = std::uniform_int_distribution<int>(0, 5)(rng);
+    CertaintyGrid certainty(map.geometry());
+    for (std::uint8_t& c : certainty.values())
+      c = static_cast<std::uint8_t>(std::uniform_int_distribution<int>(0, 5)(rng));
     TerrainDescriptorParams p;
     if (trial % 2 == 1) {
       p.foot_radius = 0.011;
@@ -343,7 +343,7 @@ TEST(TerrainDescriptorsTest, BlockAndMapEqualThePerCellFunctionBitForBit) {
       p.edge_threshold = 0.01;
       p.edge_max_distance = 0.025;
     }
-    const Grid<double>* cert = trial % 4 == 0 ? nullptr : &certainty;
+    const CertaintyGrid* cert = trial % 4 == 0 ? nullptr : &certainty;
 
     computeDescriptorMap(map, cert, p, ws, block);
     ASSERT_EQ(block.rows, rows);

@@ -5,8 +5,8 @@
 // trial blocks.
 #include <string>
 
-#include "foothold/experiments/sample_files.hpp"
-#include "foothold/experiments/sample_journal.hpp"
+#include "foothold/harness/sample_files.hpp"
+#include "foothold/harness/sample_journal.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -10,10 +10,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::expectReturnOrInputError([&] {
     const CsvTable table = parseCsvTable(text, "samples.csv");
     fuzz::expectReturnOrInputError([&] {
-      (void)sampleSetFromTable(table, {TerrainInput::kK1, TerrainInput::kK2});
+      (void)sampleSetFromTable(table, {CoefficientId::kK1, CoefficientId::kK2});
     });
     (void)sampleSetFromTable(
-        table, {TerrainInput::kK1, TerrainInput::kK2, TerrainInput::kK3, TerrainInput::kK4});
+        table, {CoefficientId::kK1, CoefficientId::kK2, CoefficientId::kK3, CoefficientId::kK4});
   });
   return 0;
 }

@@ -22,7 +22,7 @@ using testing::errorOf;
 using testing::makeTrialSamples;
 using testing::ScaledPolynomial;
 
-const std::vector<TerrainInput> kK1K2 = {TerrainInput::kK1, TerrainInput::kK2};
+const std::vector<CoefficientId> kK1K2 = {CoefficientId::kK1, CoefficientId::kK2};
 
 // slip = 0.30 + 0.10 u1 + 0.20 u2 + 0.04 u1² − 0.03 u1 u2 + 0.06 u2² in the
 // scaled K1, K2 of the synthetic box: Var = 0.0172 for u uniform on [−1, 1]².

@@ -25,7 +25,8 @@ using testing::errorOf;
 using testing::knownSlipPolynomial;
 using testing::makeSyntheticSamples;
 
-const std::vector<TerrainInput> kK1K2K3 = {TerrainInput::kK1, TerrainInput::kK2, TerrainInput::kK3};
+const std::vector<CoefficientId> kK1K2K3 = {CoefficientId::kK1, CoefficientId::kK2,
+                                            CoefficientId::kK3};
 // Noise of the synthetic slip and the tolerance a fit to it must meet.
 constexpr double kNoise = 0.02;
 constexpr double kNoisyTolerance = 0.005;
@@ -304,7 +305,7 @@ TEST(DecisionSurface, RejectsBadOptionsAndMalformedPoints) {
 // leaving the bare polynomial's statistics and in-range predictions alone.
 TrainingPoints stepPoints() {
   TrainingPoints p;
-  p.inputs = {TerrainInput::kK1};
+  p.inputs = {CoefficientId::kK1};
   const std::vector<double> k1 = {-0.1, -0.08, -0.06, -0.04, -0.02, 0.0, 0.04, 0.1};
   p.x.resize(static_cast<Eigen::Index>(k1.size()), 1);
   p.slip.resize(static_cast<Eigen::Index>(k1.size()));

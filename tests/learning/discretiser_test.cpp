@@ -87,7 +87,8 @@ TEST(Discretiser, RejectsBadParametersAndInputs) {
   const SampleSet s = handMadeSamples();
   EXPECT_THROW((void)discretiseSamples(s, parseInputList("K1"), {0}), InputError);
   EXPECT_THROW((void)discretiseSamples(s, {}, {3}), InputError);
-  EXPECT_THROW((void)discretiseSamples(s, {TerrainInput::kK1, TerrainInput::kK1}, {3}), InputError);
+  EXPECT_THROW((void)discretiseSamples(s, {CoefficientId::kK1, CoefficientId::kK1}, {3}),
+               InputError);
   EXPECT_THROW((void)discretiseSamples(SampleSet{}, parseInputList("K1"), {3}), InputError);
   SampleSet with_nan = s;
   with_nan.samples[2].k.k2 = std::nan("");

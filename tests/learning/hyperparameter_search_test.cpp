@@ -18,7 +18,7 @@ using testing::errorOf;
 using testing::makeTrialSamples;
 using testing::ScaledPolynomial;
 
-const std::vector<TerrainInput> kK1K2 = {TerrainInput::kK1, TerrainInput::kK2};
+const std::vector<CoefficientId> kK1K2 = {CoefficientId::kK1, CoefficientId::kK2};
 
 HyperparameterCandidate candidate(int degree, int bins, double lambda, double r2) {
   HyperparameterCandidate c;

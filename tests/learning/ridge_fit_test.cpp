@@ -21,7 +21,8 @@ using testing::errorOf;
 using testing::knownSlipPolynomial;
 using testing::makeSyntheticSamples;
 
-const std::vector<TerrainInput> kK1K2K3 = {TerrainInput::kK1, TerrainInput::kK2, TerrainInput::kK3};
+const std::vector<CoefficientId> kK1K2K3 = {CoefficientId::kK1, CoefficientId::kK2,
+                                            CoefficientId::kK3};
 
 FitOptions withRidge(int degree, double lambda) {
   FitOptions o;

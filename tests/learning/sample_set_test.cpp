@@ -13,9 +13,10 @@
 namespace foothold {
 namespace {
 
-const std::vector<TerrainInput> kK1K2K3 = {TerrainInput::kK1, TerrainInput::kK2, TerrainInput::kK3};
+const std::vector<CoefficientId> kK1K2K3 = {CoefficientId::kK1, CoefficientId::kK2,
+                                            CoefficientId::kK3};
 
-std::string errorOf(const std::string& csv, const std::vector<TerrainInput>& inputs) {
+std::string errorOf(const std::string& csv, const std::vector<CoefficientId>& inputs) {
   try {
     (void)sampleSetFromTable(parseCsvTable(csv, "s.csv"), inputs);
   } catch (const InputError& e) {
@@ -43,7 +44,7 @@ TEST(SampleSet, ReadsColumnsInAnyOrderAndKeepsDescriptiveColumns) {
 
 TEST(SampleSet, UnusedCoefficientsMayBeAbsentOrNan) {
   const SampleSet s = sampleSetFromTable(parseCsvTable("K1,K2,K3,slip\n0.1,0.2,nan,0.3\n", "s.csv"),
-                                         {TerrainInput::kK1, TerrainInput::kK2});
+                                         {CoefficientId::kK1, CoefficientId::kK2});
   EXPECT_TRUE(std::isnan(s.samples[0].k.k3));
   EXPECT_TRUE(std::isnan(s.samples[0].k.k4));
   EXPECT_DOUBLE_EQ(s.samples[0].k.k2, 0.2);

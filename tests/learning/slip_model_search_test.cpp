@@ -24,14 +24,14 @@ using testing::ScaledPolynomial;
 // slip = 0.30 + 0.10 u1 + 0.20 u2 + 0.04 u1² − 0.03 u1 u2 + 0.06 u2² in the
 // scaled K1, K2 of the synthetic box.
 ScaledPolynomial quadraticInK1K2() {
-  return {{TerrainInput::kK1, TerrainInput::kK2},
+  return {{CoefficientId::kK1, CoefficientId::kK2},
           PolynomialBasis(2, 2),
           {0.30, 0.10, 0.20, 0.04, -0.03, 0.06},
           {}};
 }
 
 ScaledPolynomial linearInK1K2() {
-  return {{TerrainInput::kK1, TerrainInput::kK2}, PolynomialBasis(2, 1), {0.30, 0.10, 0.20}, {}};
+  return {{CoefficientId::kK1, CoefficientId::kK2}, PolynomialBasis(2, 1), {0.30, 0.10, 0.20}, {}};
 }
 
 SlipModelOptions polynomial(int degree, double lambda) {

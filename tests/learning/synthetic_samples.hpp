@@ -28,7 +28,7 @@ struct CoefficientBox {
 };
 
 /// Maps a value of `input` in `box` to u ∈ [−1, 1].
-inline double scaledInput(const CoefficientBox& box, TerrainInput input, double value) {
+inline double scaledInput(const CoefficientBox& box, CoefficientId input, double value) {
   const double lo = inputValue(box.lower, input);
   const double hi = inputValue(box.upper, input);
   return (value - 0.5 * (lo + hi)) / (0.5 * (hi - lo));
@@ -37,13 +37,13 @@ inline double scaledInput(const CoefficientBox& box, TerrainInput input, double 
 /// A polynomial given by its coefficients in scaled inputs, in the basis order
 /// of PolynomialBasis(inputs.size(), degree).
 struct ScaledPolynomial {
-  std::vector<TerrainInput> inputs;
+  std::vector<CoefficientId> inputs;
   PolynomialBasis basis;
   std::vector<double> coefficients;
   CoefficientBox box;
 
   [[nodiscard]] double operator()(const TerrainCoefficients& k) const {
-    std::array<double, kMaxTerrainInputs> u{};
+    std::array<double, kCoefficientCount> u{};
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       u[i] = scaledInput(box, inputs[i], inputValue(k, inputs[i]));
     }
@@ -54,7 +54,7 @@ struct ScaledPolynomial {
 /// slip = 0.30 + 0.10 u1 + 0.20 u2 − 0.05 u3 + degree-2 and degree-3 terms,
 /// a smooth slip landscape in K1, K2, K3 of degree ≤ `degree`.
 inline ScaledPolynomial knownSlipPolynomial(int degree = 3) {
-  ScaledPolynomial p{{TerrainInput::kK1, TerrainInput::kK2, TerrainInput::kK3},
+  ScaledPolynomial p{{CoefficientId::kK1, CoefficientId::kK2, CoefficientId::kK3},
                      PolynomialBasis(3, degree),
                      {},
                      {}};

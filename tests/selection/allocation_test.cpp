@@ -7,7 +7,7 @@
 #include <new>
 
 #include "foothold/selection/baseline_planners.hpp"
-#include "foothold/selection/foothold_selector.hpp"
+#include "foothold/selection/surface_planner.hpp"
 #include "selection/selection_fixtures.hpp"
 
 // GCC 12 at -O2 inlines these replacements into the standard library's
@@ -45,13 +45,13 @@ namespace {
 
 TEST(Allocation, SearchesAndEvaluationsAllocateNothingAfterTheFirstCall) {
   const HeightGrid map = testing::stepMap(30, 0.015);
-  Grid<double> certainty(map.geometry(), 5.0);
+  CertaintyGrid certainty(map.geometry(), 5);
   Grid<std::uint8_t> inferred(map.geometry(), 0);
   const ReachabilityPredicate reachable = [](const Eigen::Vector3d& foot) {
     return foot.x() < 0.17;
   };
   const auto surface = testing::k2PenaltySurface();
-  FootholdSelector learned(surface);
+  SurfacePlanner learned(surface);
   HeuristicPlanner heuristic;
   RandomPlanner random({}, 5);
   NominalPlanner nominal;

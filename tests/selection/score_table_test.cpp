@@ -6,7 +6,7 @@
 #include <set>
 
 #include "foothold/core/csv_table.hpp"
-#include "foothold/selection/foothold_selector.hpp"
+#include "foothold/selection/surface_planner.hpp"
 #include "learning/test_support.hpp"
 #include "selection/selection_fixtures.hpp"
 
@@ -15,7 +15,7 @@ namespace {
 
 TEST(ScoreTable, HoldsEveryWindowCellWithItsAssessment) {
   const HeightGrid map = testing::stepMap(30, 0.015);
-  FootholdSelector selector(testing::k2PenaltySurface());
+  SurfacePlanner selector(testing::k2PenaltySurface());
   SelectionWorkspace ws;
   // Near the map's corner, so that part of the window lies off the map.
   const Eigen::Vector2d nominal(0.01, 0.02);

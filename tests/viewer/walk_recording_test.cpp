@@ -14,7 +14,7 @@
 #include <string>
 
 #include "foothold/core/error.hpp"
-#include "foothold/experiments/walk_run.hpp"
+#include "foothold/harness/walk_run.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 #include "foothold/viewer/scene_renderer.hpp"
 #include "support/scratch_directory.hpp"

@@ -18,9 +18,9 @@
 #include "commands.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/experiments/progress_line.hpp"
-#include "foothold/experiments/sample_collection.hpp"
-#include "foothold/experiments/sample_journal.hpp"
+#include "foothold/harness/progress_line.hpp"
+#include "foothold/harness/sample_collection.hpp"
+#include "foothold/harness/sample_journal.hpp"
 #include "foothold/terrain/terrain_family.hpp"
 
 namespace foothold::cli {

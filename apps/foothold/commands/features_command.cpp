@@ -25,6 +25,7 @@
 #include "foothold/features/feature_table.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
 #include "foothold/features/terrain_descriptors.hpp"
+#include "foothold/grid/certainty_grid.hpp"
 #include "foothold/grid/map_io.hpp"
 
 namespace foothold::cli {
@@ -73,8 +74,9 @@ void runFeatures(const FeaturesOptions& o) {
   CoefficientMaps k;
   computeMapCoefficients(map, foot_direction, nominal, k);
 
-  Grid<double> certainty;
-  if (!o.certainty.empty()) certainty = loadCertaintyGrid(o.certainty, map);
+  CertaintyGrid certainty;
+  if (!o.certainty.empty())
+    certainty = loadCertaintyGrid(o.certainty, map.geometry(), "--certainty");
   DescriptorBlock descriptors;
   if (o.descriptors) {
     DescriptorWorkspace workspace;

@@ -21,7 +21,7 @@
 #include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/gauntlet.hpp"
-#include "foothold/experiments/progress_line.hpp"
+#include "foothold/harness/progress_line.hpp"
 #include "foothold/robot/hexapod_yaml.hpp"
 #include "foothold/sim/simulation_yaml.hpp"
 

@@ -45,8 +45,8 @@ struct LearnOptions {
   bool ridge_given = false;
 };
 
-std::string unitOf(TerrainInput input) {
-  return input == TerrainInput::kK3 ? "rad" : "m";
+std::string unitOf(CoefficientId input) {
+  return input == CoefficientId::kK3 ? "rad" : "m";
 }
 
 std::string number(double v, const char* spec = "{:.4f}") {
@@ -130,7 +130,7 @@ std::string hyperparameterSource(const SurfaceValidation& v) {
 }
 
 void runLearn(LearnOptions o) {
-  const std::vector<TerrainInput> inputs = parseInputList(o.inputs);
+  const std::vector<CoefficientId> inputs = parseInputList(o.inputs);
   if (!(std::isfinite(o.ridge) && o.ridge >= 0.0)) {
     throw InputError(fmt::format("--ridge: {} is not a finite number >= 0", o.ridge));
   }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "foothold/experiments/sample_files.hpp"
+#include "foothold/harness/sample_files.hpp"
 
 namespace foothold::cli {
 

@@ -29,7 +29,7 @@ void runPredict(const PredictOptions& o) {
   const DecisionSurface surface = DecisionSurface::load(o.surface);
   const CsvTable in = readCsvTable(o.samples);
   std::vector<std::size_t> input_columns;
-  for (const TerrainInput input : surface.inputs()) {
+  for (const CoefficientId input : surface.inputs()) {
     input_columns.push_back(in.requireColumn(inputName(input)));
   }
 

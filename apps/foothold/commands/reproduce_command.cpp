@@ -15,8 +15,8 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "foothold/experiments/progress_line.hpp"
 #include "foothold/experiments/reproduction.hpp"
+#include "foothold/harness/progress_line.hpp"
 #include "foothold/viewer/offscreen_render.hpp"
 #include "foothold/viewer/run_directory.hpp"
 

@@ -17,6 +17,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/grid/certainty_grid.hpp"
 #include "foothold/grid/map_io.hpp"
 #include "foothold/mapping/mapping_config.hpp"
 #include "foothold/mapping/scan_summary.hpp"
@@ -92,10 +93,7 @@ void runScan(const ScanOptions& o) {
   const StraightScanResult result = runStraightScan(terrain, sensor, map_params, scan);
   const StraightScanSummary& s = result.summary;
 
-  HeightGrid certainty(terrain.geometry(), 0.0);
-  for (std::size_t i = 0; i < certainty.values().size(); ++i) {
-    certainty.values()[i] = result.map.certainty.values()[i];
-  }
+  const Grid<double> certainty = certaintyAsValues(result.map.certainty);
   const std::filesystem::path certainty_path = withSuffix(out, ".certainty", extension);
   const std::filesystem::path summary_path = withSuffix(out, "", ".json");
   saveHeightGrid(result.map.height, out);

@@ -13,8 +13,9 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/core/error.hpp"
-#include "foothold/experiments/walk_run.hpp"
+#include "foothold/grid/certainty_grid.hpp"
 #include "foothold/grid/map_io.hpp"
+#include "foothold/harness/walk_run.hpp"
 #include "foothold/selection/planner_spec.hpp"
 #include "foothold/selection/score_table.hpp"
 
@@ -29,8 +30,8 @@ struct ScoreOptions {
   std::string selector;
   std::string nominal;
   std::string foot_dir = "0,0,-1";
-  int window = SelectorParams{}.window;
-  double k = SelectorParams{}.k;
+  int window = LearnedPlannerParams{}.window;
+  double k = LearnedPlannerParams{}.k;
   double q_max = std::numeric_limits<double>::infinity();
   std::string certainty;
   double min_certainty = CertaintyParams{}.min_certainty;
@@ -83,8 +84,9 @@ void runScore(const ScoreOptions& o) {
   const std::unique_ptr<FootholdPlanner> planner = makePlanner(plannerSpec(o), o.seed);
 
   const HeightGrid map = loadHeightGrid(o.map, load);
-  Grid<double> certainty;
-  if (!o.certainty.empty()) certainty = loadCertaintyGrid(o.certainty, map);
+  CertaintyGrid certainty;
+  if (!o.certainty.empty())
+    certainty = loadCertaintyGrid(o.certainty, map.geometry(), "--certainty");
 
   const FootholdQuery query{.map = map,
                             .nominal_xy = nominal,

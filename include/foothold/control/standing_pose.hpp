@@ -6,7 +6,7 @@
 // height is the clearance above the mean of the six foot contact heights.
 //
 // chooseStandingPose is the start on any ground: it chooses the six
-// footholds with a FootholdProvider (the run's planner) around the nominal
+// footholds with a FootholdSource (the run's planner) around the nominal
 // stance, as every later step does, and sets the trunk height by the same
 // body height rule as walking (trunk_clearance.hpp): the clearance over the
 // footholds, and the underside clear of the terrain under the trunk. When
@@ -25,7 +25,7 @@
 #include <array>
 #include <functional>
 
-#include "foothold/control/foothold_provider.hpp"
+#include "foothold/control/foothold_source.hpp"
 #include "foothold/control/gait_params.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/hexapod_model.hpp"
@@ -43,9 +43,9 @@ struct StandingPose {
   std::array<Eigen::Vector3d, kLegCount> footholds{};  ///< contact points on the terrain [m]
   /// The trunk clearance the pose was built for [m].
   double trunk_height = 0.0;
-  /// The provider's answers for the six legs (chooseStandingPose only).
+  /// The source's answers for the six legs (chooseStandingPose only).
   std::array<ProvidedFoothold, kLegCount> choices{};
-  /// Per leg: the provider found an acceptable foothold (chooseStandingPose;
+  /// Per leg: the source found an acceptable foothold (chooseStandingPose;
   /// false: the leg stands on its nominal foothold).
   std::array<bool, kLegCount> acceptable{};
 };
@@ -77,13 +77,13 @@ struct StartAreaParams {
                                         const Eigen::Vector2d& xy, double yaw, double trunk_height,
                                         double drop = 0.001);
 
-/// Standing pose near (xy, yaw) on footholds chosen by `provider` (see the
+/// Standing pose near (xy, yaw) on footholds chosen by `source` (see the
 /// header comment), with the gait's trunk clearance, terrain clearance and
 /// height search step. Throws StartPoseError when no place of the start area
 /// and no clearance in the robot's range gives a pose, naming the reason
 /// found at the requested place; InputError for non-finite arguments.
 [[nodiscard]] StandingPose chooseStandingPose(const HexapodModel& model, const GaitParams& gait,
-                                              FootholdProvider& provider, const Eigen::Vector2d& xy,
+                                              FootholdSource& source, const Eigen::Vector2d& xy,
                                               double yaw, const StartAreaParams& area = {});
 
 }  // namespace foothold

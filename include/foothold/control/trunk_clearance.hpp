@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "foothold/control/foothold_provider.hpp"
+#include "foothold/control/foothold_source.hpp"
 #include "foothold/robot/hexapod_model.hpp"
 
 namespace foothold {
@@ -25,7 +25,7 @@ inline constexpr double kTrunkFootprintMargin = 0.02;
 /// `margin` on every side, sampled every 1 cm [m]; −infinity when nothing
 /// there is known.
 [[nodiscard]] double highestTerrainUnderTrunk(const HexapodModel& model,
-                                              const FootholdProvider& terrain,
+                                              const FootholdSource& terrain,
                                               const Eigen::Vector2d& xy, double yaw,
                                               double margin = kTrunkFootprintMargin);
 

@@ -18,7 +18,7 @@
 //     FootholdTiming::kBeforeSwing, over the foothold chosen now, clearing the
 //     mapped terrain on the way).
 //  3. Placement (trunk paused): with the paper's end-of-swing timing the
-//     three swing legs now ask the FootholdProvider for footholds; when none
+//     three swing legs now ask the FootholdSource for footholds; when none
 //     is acceptable for some leg the trunk height is raised or lowered within
 //     the model's range and the search repeated; if that fails the step is
 //     "not achievable" and that leg takes its nominal foothold. Each foot then
@@ -43,7 +43,7 @@
 #include <span>
 #include <vector>
 
-#include "foothold/control/foothold_provider.hpp"
+#include "foothold/control/foothold_source.hpp"
 #include "foothold/control/gait_params.hpp"
 #include "foothold/control/walk_path.hpp"
 #include "foothold/robot/hexapod_model.hpp"
@@ -68,7 +68,7 @@ struct GaitEvent {
   Kind kind = Kind::kTouchDown;
   int leg = 0;
   double time = 0.0;  ///< [s]
-  /// Touch-down: the provider's answer for this step (found == false when the
+  /// Touch-down: the source's answer for this step (found == false when the
   /// step was not achievable and the nominal foothold was used).
   ProvidedFoothold foothold;
   /// Touch-down: where the foot was sent (terrain point) [m].
@@ -82,14 +82,14 @@ struct GaitEvent {
 };
 
 /// Tripod-gait walking controller. Holds references: the model and the
-/// provider must outlive it.
+/// source must outlive it.
 class WalkingController {
  public:
   /// `steps` is the plan (planBodySteps); an empty plan stands still.
   /// Validates `gait` (InputError), including its trunk height against the
   /// model's range.
   WalkingController(const HexapodModel& model, const GaitParams& gait, std::vector<BodyStep> steps,
-                    FootholdProvider& provider);
+                    FootholdSource& source);
 
   /// Takes the robot's present state as the start: every leg in stance where
   /// it is, commanded trunk pose = the estimate. Must be called once before update().
@@ -185,7 +185,7 @@ class WalkingController {
   const HexapodModel* model_;
   GaitParams gait_;
   std::vector<BodyStep> plan_;
-  FootholdProvider* provider_;
+  FootholdSource* source_;
   std::vector<HalfCycle> cycles_;
 
   Stage stage_ = Stage::kNotStarted;

@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
-#include "foothold/experiments/collection_protocol.hpp"
-#include "foothold/experiments/walk_run.hpp"
+#include "foothold/harness/collection_protocol.hpp"
+#include "foothold/harness/walk_run.hpp"
 #include "foothold/learning/decision_surface.hpp"
 #include "foothold/learning/discretiser.hpp"
 #include "foothold/learning/sample_set.hpp"
@@ -39,7 +39,7 @@ namespace foothold {
 struct SurfaceVariant {
   std::string name;  ///< "<data>-<inputs>", e.g. "primitives-K1K2K3"
   CollectionStrategy data = CollectionStrategy::kRandom;
-  std::vector<TerrainInput> inputs;
+  std::vector<CoefficientId> inputs;
 };
 
 /// The paper's four: random-K1K2, random-K1K2K3, primitives-K1K2, primitives-K1K2K3.
@@ -79,7 +79,7 @@ struct EvaluationProtocol {
   RoughTerrainParams rough;                ///< the rough terrains (default 3 cm)
   Eigen::Vector2d terrain_size{2.0, 2.0};  ///< [m]
   MapSource map_source = MapSource::kTruth;  ///< what the planners read
-  SelectorParams selector;                   ///< the learned selector (k = 8, 15 × 15)
+  LearnedPlannerParams selector;             ///< the learned selector (k = 8, 15 × 15)
 
   /// InputError naming the field when out of range.
   void validate() const;

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "foothold/experiments/collection_protocol.hpp"
 #include "foothold/experiments/fig7_evaluation.hpp"
 #include "foothold/experiments/plot_tool.hpp"
+#include "foothold/harness/collection_protocol.hpp"
 
 namespace foothold {
 

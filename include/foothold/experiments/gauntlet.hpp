@@ -28,9 +28,9 @@
 #include <vector>
 
 #include "foothold/control/gait_params.hpp"
-#include "foothold/experiments/fall_cause.hpp"
 #include "foothold/experiments/plot_tool.hpp"
-#include "foothold/experiments/walk_run.hpp"
+#include "foothold/harness/fall_cause.hpp"
+#include "foothold/harness/walk_run.hpp"
 #include "foothold/robot/hexapod_model.hpp"
 #include "foothold/sim/simulation_params.hpp"
 #include "foothold/terrain/terrain_family.hpp"

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "foothold/experiments/collection_protocol.hpp"
+#include "foothold/harness/collection_protocol.hpp"
 #include "foothold/learning/slip_model.hpp"
 #include "foothold/learning/slip_model_search.hpp"
 

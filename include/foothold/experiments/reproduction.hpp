@@ -25,11 +25,11 @@
 #include <string>
 #include <vector>
 
-#include "foothold/experiments/collection_protocol.hpp"
 #include "foothold/experiments/fig7_evaluation.hpp"
 #include "foothold/experiments/findings.hpp"
 #include "foothold/experiments/gauntlet.hpp"
 #include "foothold/experiments/rocky_scenario.hpp"
+#include "foothold/harness/collection_protocol.hpp"
 
 namespace foothold {
 

@@ -20,7 +20,7 @@
 #include <string>
 
 #include "foothold/experiments/plot_tool.hpp"
-#include "foothold/experiments/walk_run.hpp"
+#include "foothold/harness/walk_run.hpp"
 #include "foothold/terrain/rocky_terrain.hpp"
 
 namespace foothold {
@@ -34,7 +34,7 @@ struct RockyScenarioParams {
   /// The path (walk_path.hpp syntax); default the paper's.
   std::string path = "forward 0.5; left 0.06; turn 45; forward 0.1";
   MapSource map_source = MapSource::kTruth;  ///< what both planners read
-  SelectorParams selector;                   ///< the learned run's selector
+  LearnedPlannerParams selector;             ///< the learned run's selector
   /// Record both walks for the viewer (recording.bin.gz beside their CSVs).
   bool record_scene = false;
   /// When raised (a signal), both walks end within their physics step and

@@ -42,7 +42,7 @@ enum class Descriptor : int {
   kSlope,          ///< slope of the least-squares plane over the plane window [rad, 0..π/2)
   kPlaneRms,       ///< RMS residual of that plane [m]
   kEdgeDistance,   ///< distance to the nearest cell differing by > the edge threshold [m]
-  kCertainty,      ///< map certainty of the cell (0 without a certainty grid or where NaN)
+  kCertainty,      ///< map certainty of the cell (0 without a certainty grid)
 };
 
 inline constexpr std::size_t kDescriptorCount = 16;
@@ -72,7 +72,7 @@ struct TerrainDescriptorParams {
 /// as `map`, InputError otherwise). A cell outside the map gives all NaN.
 /// Validates `params`. Allocates nothing.
 [[nodiscard]] DescriptorVector computeDescriptors(const HeightGrid& map,
-                                                  const Grid<double>* certainty, CellIndex cell,
+                                                  const CertaintyGrid* certainty, CellIndex cell,
                                                   const TerrainDescriptorParams& params = {});
 
 /// Descriptors of a rows × cols block of map cells, struct of arrays: column
@@ -130,12 +130,12 @@ class DescriptorWorkspace {
 /// written into `out` (resized only when its shape changes). InputError on
 /// an empty map, a certainty grid of another geometry, rows or cols < 1 or
 /// invalid params.
-void computeDescriptorBlock(const HeightGrid& map, const Grid<double>* certainty, CellIndex first,
+void computeDescriptorBlock(const HeightGrid& map, const CertaintyGrid* certainty, CellIndex first,
                             int rows, int cols, const TerrainDescriptorParams& params,
                             DescriptorWorkspace& workspace, DescriptorBlock& out);
 
 /// Every cell of the map (a block of the map's shape at (0, 0)).
-void computeDescriptorMap(const HeightGrid& map, const Grid<double>* certainty,
+void computeDescriptorMap(const HeightGrid& map, const CertaintyGrid* certainty,
                           const TerrainDescriptorParams& params, DescriptorWorkspace& workspace,
                           DescriptorBlock& out);
 

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -129,6 +130,11 @@ class Grid {
 
 /// Terrain or elevation heights [m]; NaN = unknown.
 using HeightGrid = Grid<double>;
+
+/// How often a map cell's height was measured consistently (the CAS count of
+/// an elevation map, 0 = unknown or inferred, at most 255): one type from the
+/// map, which keeps it, to the planners and descriptors, which read it.
+using CertaintyGrid = Grid<std::uint8_t>;
 
 /// Bilinear interpolation of the heights at `xy` [m] between cell centres.
 /// NaN outside the span of cell centres or when a corner used is NaN.

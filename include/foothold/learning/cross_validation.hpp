@@ -23,11 +23,11 @@
 #include <string>
 #include <vector>
 
+#include "foothold/learning/coefficient_id.hpp"
 #include "foothold/learning/decision_surface.hpp"
 #include "foothold/learning/discretiser.hpp"
 #include "foothold/learning/prediction_quality.hpp"
 #include "foothold/learning/sample_set.hpp"
-#include "foothold/learning/terrain_input.hpp"
 
 namespace foothold {
 
@@ -99,14 +99,14 @@ struct CrossValidation {
 /// assignFolds, on bad options, or when a fold's fit fails — the message names
 /// the fold and gives the fit's reason.
 [[nodiscard]] CrossValidation crossValidate(const SampleSet& samples,
-                                            const std::vector<TerrainInput>& inputs,
+                                            const std::vector<CoefficientId>& inputs,
                                             const DiscretiserParams& bins, const FitOptions& fit,
                                             const CrossValidationOptions& options = {});
 
 /// The same with the folds given (`assignment` = assignFolds(samples, options)),
 /// for validating many settings on one split.
 [[nodiscard]] CrossValidation crossValidate(const SampleSet& samples,
-                                            const std::vector<TerrainInput>& inputs,
+                                            const std::vector<CoefficientId>& inputs,
                                             const DiscretiserParams& bins, const FitOptions& fit,
                                             const CrossValidationOptions& options,
                                             const FoldAssignment& assignment);

@@ -42,9 +42,9 @@
 #include <vector>
 
 #include "foothold/features/terrain_coefficients.hpp"
+#include "foothold/learning/coefficient_id.hpp"
 #include "foothold/learning/discretiser.hpp"
 #include "foothold/learning/polynomial_basis.hpp"
-#include "foothold/learning/terrain_input.hpp"
 
 namespace foothold {
 
@@ -158,8 +158,8 @@ class DecisionSurface {
   /// Predicted slip P at the chosen inputs of `k` (the other K are ignored).
   /// NaN if a chosen input is NaN. No bounds check: see inBounds().
   [[nodiscard]] double evaluate(const TerrainCoefficients& k) const noexcept {
-    const std::array<double, kMaxTerrainInputs> all = asArray(k);
-    std::array<double, kMaxTerrainInputs> u{};
+    const std::array<double, kCoefficientCount> all = asArray(k);
+    std::array<double, kCoefficientCount> u{};
     for (int i = 0; i < input_count_; ++i) {
       u[static_cast<std::size_t>(i)] =
           (all[static_cast<std::size_t>(input_index_[static_cast<std::size_t>(i)])] -
@@ -175,11 +175,11 @@ class DecisionSurface {
   void evaluate(std::span<const TerrainCoefficients> k, std::span<double> out) const;
 
   /// P at `count` points given as one column per coefficient K1..K4
-  /// (columns[TerrainInput]; unused inputs may be nullptr), into out[0..count);
+  /// (columns[CoefficientId]; unused inputs may be nullptr), into out[0..count);
   /// with `inside`, also inBounds() of each point (1 or 0). Bit-identical to
   /// evaluate() and inBounds() per point; the fastest way to score a window or
   /// a map (no allocation).
-  void evaluateColumns(const std::array<const double*, kMaxTerrainInputs>& columns,
+  void evaluateColumns(const std::array<const double*, kCoefficientCount>& columns,
                        std::size_t count, double* out,
                        std::uint8_t* inside = nullptr) const noexcept;
 
@@ -187,7 +187,7 @@ class DecisionSurface {
   /// bounds, widened by 1e-9 of their range so that values equal to a bound up
   /// to rounding count as inside.
   [[nodiscard]] bool inBounds(const TerrainCoefficients& k) const noexcept {
-    const std::array<double, kMaxTerrainInputs> all = asArray(k);
+    const std::array<double, kCoefficientCount> all = asArray(k);
     for (int i = 0; i < input_count_; ++i) {
       const auto s = static_cast<std::size_t>(i);
       const double v = all[static_cast<std::size_t>(input_index_[s])];
@@ -199,7 +199,7 @@ class DecisionSurface {
   /// inBounds() for values in inputs() order.
   [[nodiscard]] bool inBounds(std::span<const double> x) const noexcept;
 
-  [[nodiscard]] const std::vector<TerrainInput>& inputs() const noexcept { return inputs_; }
+  [[nodiscard]] const std::vector<CoefficientId>& inputs() const noexcept { return inputs_; }
   [[nodiscard]] int degree() const noexcept { return basis_.degree(); }
   [[nodiscard]] const PolynomialBasis& basis() const noexcept { return basis_; }
   /// Coefficients of the monomials in the scaled inputs u (basis order).
@@ -234,7 +234,7 @@ class DecisionSurface {
   }
 
   TrainingPoints points_;
-  std::vector<TerrainInput> inputs_;
+  std::vector<CoefficientId> inputs_;
   PolynomialBasis basis_;
   std::vector<double> coefficients_;
   FitStatistics statistics_;
@@ -245,11 +245,11 @@ class DecisionSurface {
   double prediction_upper_ = 0.0;
   // Precomputed from the bounds so that evaluation is a multiply per input.
   int input_count_ = 0;
-  std::array<int, kMaxTerrainInputs> input_index_{};
-  std::array<double, kMaxTerrainInputs> mid_{};
-  std::array<double, kMaxTerrainInputs> inverse_half_range_{};
-  std::array<double, kMaxTerrainInputs> accept_lower_{};
-  std::array<double, kMaxTerrainInputs> accept_upper_{};
+  std::array<int, kCoefficientCount> input_index_{};
+  std::array<double, kCoefficientCount> mid_{};
+  std::array<double, kCoefficientCount> inverse_half_range_{};
+  std::array<double, kCoefficientCount> accept_lower_{};
+  std::array<double, kCoefficientCount> accept_upper_{};
 };
 
 }  // namespace foothold

@@ -12,8 +12,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "foothold/learning/coefficient_id.hpp"
 #include "foothold/learning/sample_set.hpp"
-#include "foothold/learning/terrain_input.hpp"
 
 namespace foothold {
 
@@ -28,10 +28,10 @@ struct DiscretiserParams {
 
 /// The points a decision surface is fitted to (the paper's p_f).
 struct TrainingPoints {
-  std::vector<TerrainInput> inputs;  ///< variables, in polynomial order
-  Eigen::MatrixXd x;                 ///< one point per row, one input per column
-  Eigen::VectorXd slip;              ///< mean slip of each point [-]
-  std::vector<int> counts;           ///< samples behind each point
+  std::vector<CoefficientId> inputs;  ///< variables, in polynomial order
+  Eigen::MatrixXd x;                  ///< one point per row, one input per column
+  Eigen::VectorXd slip;               ///< mean slip of each point [-]
+  std::vector<int> counts;            ///< samples behind each point
   /// Training bounds per input: the smallest and largest sample value
   /// [m or rad]. Cells outside them are "unknown" to the surface.
   Eigen::VectorXd lower, upper;
@@ -48,12 +48,12 @@ struct TrainingPoints {
 /// input slowest). InputError on no samples, no or repeated inputs, or a
 /// non-finite value in an input or in slip.
 [[nodiscard]] TrainingPoints discretiseSamples(const SampleSet& samples,
-                                               const std::vector<TerrainInput>& inputs,
+                                               const std::vector<CoefficientId>& inputs,
                                                const DiscretiserParams& params = {});
 
 /// One point per sample, without binning (count 1, bins_per_axis 0); same
 /// bounds and checks as discretiseSamples.
 [[nodiscard]] TrainingPoints trainingPointsFromSamples(const SampleSet& samples,
-                                                       const std::vector<TerrainInput>& inputs);
+                                                       const std::vector<CoefficientId>& inputs);
 
 }  // namespace foothold

@@ -91,7 +91,7 @@ inline constexpr double kValidationR2Tie = 1e-3;
 /// from assignFolds (missing column, too few groups), or when no candidate
 /// can be validated (naming the reason of the first).
 [[nodiscard]] HyperparameterSearch searchHyperparameters(const SampleSet& samples,
-                                                         const std::vector<TerrainInput>& inputs,
+                                                         const std::vector<CoefficientId>& inputs,
                                                          const HyperparameterGrid& grid,
                                                          const FitOptions& base,
                                                          const CrossValidationOptions& options);

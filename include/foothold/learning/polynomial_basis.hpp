@@ -13,7 +13,7 @@
 #include <span>
 #include <vector>
 
-#include "foothold/learning/terrain_input.hpp"
+#include "foothold/learning/coefficient_id.hpp"
 
 namespace foothold {
 
@@ -24,11 +24,11 @@ inline constexpr int kMaxPolynomialDegree = 10;
 /// Per-variable inputs of PolynomialBasis::combineColumns (entries past
 /// variables() are ignored).
 struct ColumnArgs {
-  std::array<const double*, kMaxTerrainInputs> columns{};  ///< one value array per variable
-  std::array<double, kMaxTerrainInputs> offset{};          ///< u = (x − offset) · scale
-  std::array<double, kMaxTerrainInputs> scale{};
-  std::array<double, kMaxTerrainInputs> lower{};  ///< inside test bounds on x
-  std::array<double, kMaxTerrainInputs> upper{};
+  std::array<const double*, kCoefficientCount> columns{};  ///< one value array per variable
+  std::array<double, kCoefficientCount> offset{};          ///< u = (x − offset) · scale
+  std::array<double, kCoefficientCount> scale{};
+  std::array<double, kCoefficientCount> lower{};  ///< inside test bounds on x
+  std::array<double, kCoefficientCount> upper{};
 };
 
 /// Monomials of total degree ≤ degree in `variables` variables.
@@ -75,7 +75,7 @@ class PolynomialBasis {
   static constexpr int kMaxUnrolledDegree = 6;
 
  private:
-  using Powers = std::array<std::array<double, kMaxPolynomialDegree + 1>, kMaxTerrainInputs>;
+  using Powers = std::array<std::array<double, kMaxPolynomialDegree + 1>, kCoefficientCount>;
   using Kernel = double (*)(const double* coefficients, const double* x) noexcept;
   void fillPowers(std::span<const double> x, Powers& powers) const noexcept;
   [[nodiscard]] double combineGeneric(std::span<const double> coefficients,
@@ -87,7 +87,7 @@ class PolynomialBasis {
                                 std::size_t count, double* out, std::uint8_t* inside) noexcept;
   Kernel kernel_ = nullptr;
   ColumnKernel column_kernel_ = nullptr;
-  std::vector<std::array<std::uint8_t, kMaxTerrainInputs>> exponents_;
+  std::vector<std::array<std::uint8_t, kCoefficientCount>> exponents_;
 };
 
 }  // namespace foothold

@@ -21,7 +21,7 @@
 
 #include "foothold/core/csv_table.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
-#include "foothold/learning/terrain_input.hpp"
+#include "foothold/learning/coefficient_id.hpp"
 
 namespace foothold {
 
@@ -47,11 +47,11 @@ struct SampleSet {
 /// slip column that is not a number; a non-finite value in a required input
 /// or in slip; no sample at all.
 [[nodiscard]] SampleSet sampleSetFromTable(const CsvTable& table,
-                                           const std::vector<TerrainInput>& required_inputs);
+                                           const std::vector<CoefficientId>& required_inputs);
 
 /// readCsvTable + sampleSetFromTable.
 [[nodiscard]] SampleSet loadSampleSet(const std::filesystem::path& path,
-                                      const std::vector<TerrainInput>& required_inputs);
+                                      const std::vector<CoefficientId>& required_inputs);
 
 /// Writes K1,K2,K3,K4,slip and the descriptive columns, atomically; numbers
 /// round-trip exactly. InputError when labels does not match label_names.

@@ -85,9 +85,9 @@ struct MapCellState {
 
 /// A world-aligned copy of the map on some GridGeometry.
 struct MapSnapshot {
-  HeightGrid height;             ///< [m], NaN where unknown
-  Grid<std::uint8_t> certainty;  ///< 0 where unknown or inferred
-  Grid<std::uint8_t> inferred;   ///< 1 where the height is inferred
+  HeightGrid height;            ///< [m], NaN where unknown
+  CertaintyGrid certainty;      ///< 0 where unknown or inferred
+  Grid<std::uint8_t> inferred;  ///< 1 where the height is inferred
 
   MapSnapshot() = default;
   /// All cells unknown on `geometry`.

@@ -49,10 +49,10 @@ class OnlineTerrainMap {
   [[nodiscard]] bool stale() const noexcept { return !pending_.isEmpty(); }
 
   /// The snapshot, as of the last refresh(): height [m] (NaN = unknown),
-  /// certainty (the CAS count as a double, 0 = unknown or inferred) and the
+  /// certainty (the CAS count, 0 = unknown or inferred) and the
   /// inferred mask; all on area().
   [[nodiscard]] const HeightGrid& height() const noexcept { return snapshot_.height; }
-  [[nodiscard]] const Grid<double>& certainty() const noexcept { return certainty_; }
+  [[nodiscard]] const CertaintyGrid& certainty() const noexcept { return snapshot_.certainty; }
   [[nodiscard]] const Grid<std::uint8_t>& inferred() const noexcept { return snapshot_.inferred; }
   [[nodiscard]] const GridGeometry& area() const noexcept { return snapshot_.height.geometry(); }
   /// The scrolling map itself.
@@ -63,7 +63,6 @@ class OnlineTerrainMap {
 
   ElevationMap map_;
   MapSnapshot snapshot_;
-  Grid<double> certainty_;
   // Where the map changed since the last refresh, grown by the reach of the
   // CAS spatial pass; empty when nothing changed.
   Eigen::AlignedBox2d pending_;

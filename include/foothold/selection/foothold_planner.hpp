@@ -2,7 +2,7 @@
 //
 // A planner looks at a W × W window of map cells around the nominal foothold
 // a flat-ground gait would use, labels every cell (score and exclusion
-// reason) and picks one. The learned FootholdSelector (foothold_selector.hpp)
+// reason) and picks one. The learned SurfacePlanner (surface_planner.hpp)
 // and the baselines (nominal, random, heuristic) share this interface so the
 // experiments can swap them.
 //
@@ -36,7 +36,7 @@ struct FootholdQuery {
   /// Foot motion at touch-down in the map frame (K3); any length > 0.
   Eigen::Vector3d foot_direction = Eigen::Vector3d(0.0, 0.0, -1.0);
   /// Optional certainty per map cell (same geometry as map; CAS count, 0 = unknown).
-  const Grid<double>* certainty = nullptr;
+  const CertaintyGrid* certainty = nullptr;
   /// Optional mask of cells whose height the map filter inferred (non-zero = inferred).
   const Grid<std::uint8_t>* inferred = nullptr;
   /// Optional reachability test; nullptr = every cell is reachable.

@@ -18,8 +18,8 @@
 #include "foothold/learning/slip_model.hpp"
 #include "foothold/selection/baseline_planners.hpp"
 #include "foothold/selection/foothold_planner.hpp"
-#include "foothold/selection/foothold_selector.hpp"
-#include "foothold/selection/slip_model_selector.hpp"
+#include "foothold/selection/slip_model_planner.hpp"
+#include "foothold/selection/surface_planner.hpp"
 
 namespace foothold {
 
@@ -29,13 +29,13 @@ struct PlannerSpec {
   Kind kind = Kind::kNominal;
   /// The decision surface of kLearned (the paper's selector), or
   std::shared_ptr<const DecisionSurface> surface;
-  /// the descriptor model of kLearned (SlipModelSelector); one of the two is
+  /// the descriptor model of kLearned (SlipModelPlanner); one of the two is
   /// required for it, and the model wins when both are set.
   std::shared_ptr<const SlipModel> model;
-  SelectorParams selector;     ///< kLearned
-  RandomPlannerParams random;  ///< kRandom (its generator is seeded by makePlanner's seed)
-  HeuristicParams heuristic;   ///< kHeuristic
-  int nominal_window = 15;     ///< kNominal: cells per side of the labelled window
+  LearnedPlannerParams selector;  ///< kLearned
+  RandomPlannerParams random;     ///< kRandom (its generator is seeded by makePlanner's seed)
+  HeuristicParams heuristic;      ///< kHeuristic
+  int nominal_window = 15;        ///< kNominal: cells per side of the labelled window
 };
 
 /// "nominal", "random", "heuristic", "learned".

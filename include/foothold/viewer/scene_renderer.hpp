@@ -66,8 +66,11 @@ class SceneRenderer {
             const SceneLayers& layers, int width_px, int height_px);
 
  private:
-  struct Gl;
-  std::unique_ptr<Gl> gl_;
+  // The GL objects of the scene: shaders, the terrain in chunks and the
+  // per-frame overlay buffers; defined where GL is included, so that this
+  // header needs no GL.
+  struct GpuScene;
+  std::unique_ptr<GpuScene> gpu_;
 };
 
 }  // namespace foothold

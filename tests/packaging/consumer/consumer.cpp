@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "foothold/learning/slip_model.hpp"
-#include "foothold/selection/slip_model_selector.hpp"
+#include "foothold/selection/slip_model_planner.hpp"
 #include "foothold/terrain/rough_terrain.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 #ifdef CONSUMER_WITH_SIMULATOR
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   const foothold::HeightGrid map =
       foothold::generateRoughTerrain(foothold::terrainGeometry({1.0, 1.0}), {}, /*seed=*/1);
   auto model = std::make_shared<const foothold::SlipModel>(foothold::loadSlipModel(argv[1]));
-  foothold::SlipModelSelector selector(model);
+  foothold::SlipModelPlanner selector(model);
   foothold::SelectionWorkspace workspace;
   const foothold::FootholdChoice choice =
       selector.choose({.map = map, .nominal_xy = {0.5, 0.5}}, workspace);

@@ -1,0 +1,58 @@
+// Learned foothold selection from terrain descriptors (docs/selection.md,
+// "Descriptor models").
+//
+// The paper's selector (surface_planner.hpp) predicts slip from K1..K4 of
+// the 3 × 3 cells around a candidate. This one predicts it with a SlipModel
+// (learning/slip_model.hpp) over any of the terrain descriptors
+// (features/terrain_descriptors.hpp: roughness at three scales, drops and
+// rises near the foot, plane slope and residual, edge distance) and K1..K4,
+// so that it can see an edge or a gap a few centimetres away. The rest is
+// the paper's rule: Q = P + k·K4 over the W × W window around the nominal
+// foothold, the least Q among acceptable cells, and the same exclusions
+// (unknown, low certainty, inferred, Q above q_max, unreachable). A model
+// extrapolates rather than refusing, so nothing is excluded as outside its
+// training bounds; its predictions are clamped to the slip it was trained on.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "foothold/features/terrain_descriptors.hpp"
+#include "foothold/learning/slip_model.hpp"
+#include "foothold/selection/surface_planner.hpp"
+
+namespace foothold {
+
+/// The learned planner over a descriptor model.
+class SlipModelPlanner final : public FootholdPlanner {
+ public:
+  /// Validates `params` and resolves the model's inputs: each must be a
+  /// descriptor name (descriptorNames()) or K1..K4; InputError naming the
+  /// first that is neither. The model is shared, never copied per call.
+  SlipModelPlanner(std::shared_ptr<const SlipModel> model, const LearnedPlannerParams& params = {},
+                   const TerrainDescriptorParams& descriptors = {});
+
+  [[nodiscard]] std::string_view name() const noexcept override { return "learned"; }
+  [[nodiscard]] int windowSize() const noexcept override { return params_.window; }
+  FootholdChoice choose(const FootholdQuery& query, SelectionWorkspace& workspace) override;
+
+  [[nodiscard]] const LearnedPlannerParams& params() const noexcept { return params_; }
+  [[nodiscard]] const SlipModel& model() const noexcept { return *model_; }
+
+ private:
+  // Where input i of the model comes from: a descriptor column, or a
+  // coefficient of the feature window (source = -1 - k for K(k+1)).
+  std::vector<int> input_sources_;
+  std::shared_ptr<const SlipModel> model_;
+  LearnedPlannerParams params_;
+  TerrainDescriptorParams descriptor_params_;
+  // Per-search buffers (the planner is used by one controller at a time,
+  // like the random planner's generator): reused, so a search allocates
+  // nothing after the first.
+  DescriptorWorkspace descriptor_workspace_;
+  DescriptorBlock descriptors_;
+  std::vector<std::span<const double>> columns_;
+};
+
+}  // namespace foothold

@@ -1,0 +1,81 @@
+#include "foothold/selection/slip_model_planner.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "foothold/core/error.hpp"
+#include "window_search.hpp"
+
+namespace foothold {
+namespace {
+
+constexpr std::array<std::string_view, 4> kCoefficientNames{"K1", "K2", "K3", "K4"};
+
+int inputSource(const std::string& name) {
+  const auto& names = descriptorNames();
+  for (std::size_t d = 0; d < names.size(); ++d) {
+    if (names[d] == name) return static_cast<int>(d);
+  }
+  for (std::size_t k = 0; k < kCoefficientNames.size(); ++k) {
+    if (kCoefficientNames[k] == name) return -1 - static_cast<int>(k);
+  }
+  std::string valid = "K1, K2, K3, K4";
+  for (std::string_view n : names)
+    valid += ", " + std::string(n);
+  throw InputError("slip model input '" + name + "' is neither a terrain descriptor nor K1..K4 (" +
+                   valid + ")");
+}
+
+}  // namespace
+
+SlipModelPlanner::SlipModelPlanner(std::shared_ptr<const SlipModel> model,
+                                   const LearnedPlannerParams& params,
+                                   const TerrainDescriptorParams& descriptors)
+    : model_(std::move(model)), params_(params), descriptor_params_(descriptors) {
+  if (!model_) throw InputError("slip model selector needs a model");
+  params_.validate();
+  descriptor_params_.validate();
+  for (const std::string& name : model_->inputNames())
+    input_sources_.push_back(inputSource(name));
+  columns_.resize(input_sources_.size());
+}
+
+FootholdChoice SlipModelPlanner::choose(const FootholdQuery& query, SelectionWorkspace& workspace) {
+  detail::prepareSearch(query, params_.window, workspace);
+  const FeatureWindow& f = workspace.features;
+  const std::size_t n = workspace.q.size();
+  computeDescriptorBlock(query.map, query.certainty, f.first, f.size, f.size, descriptor_params_,
+                         descriptor_workspace_, descriptors_);
+  const std::array<const std::vector<double>*, 4> coefficients{&f.k1, &f.k2, &f.k3, &f.k4};
+  for (std::size_t i = 0; i < input_sources_.size(); ++i) {
+    const int source = input_sources_[i];
+    columns_[i] =
+        source >= 0 ? descriptors_.column(static_cast<Descriptor>(source))
+                    : std::span<const double>(*coefficients[static_cast<std::size_t>(-1 - source)]);
+  }
+  double* q = workspace.q.data();
+  model_->predictColumns(columns_, std::span<double>(q, n));
+
+  // The tests in the documented order, cell by cell; Q stays for every cell
+  // whose inputs are known, even when a later test excludes it.
+  const detail::CertaintyTest certainty(query, params_.certainty);
+  ExclusionReason* reason = workspace.exclusion.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    q[i] += params_.k * f.k4[i];
+    if (std::isnan(q[i]) || std::isnan(f.z[i])) {
+      reason[i] = ExclusionReason::kUnknown;
+      q[i] = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    reason[i] = certainty.active() ? certainty(detail::windowCell(workspace, static_cast<int>(i)))
+                                   : ExclusionReason::kNone;
+    if (reason[i] == ExclusionReason::kNone && q[i] > params_.q_max) {
+      reason[i] = ExclusionReason::kQAboveMax;
+    }
+  }
+  detail::applyReachability(query, workspace);
+  return detail::makeChoice(query, workspace, detail::argminScore(workspace));
+}
+
+}  // namespace foothold

@@ -1,0 +1,84 @@
+// The collection protocols as data: the primitive sweep's order, defaults,
+// validation and the canonical description that identifies an experiment.
+#include "foothold/harness/collection_protocol.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "foothold/core/error.hpp"
+
+namespace foothold {
+namespace {
+
+TEST(CollectionProtocol, OneSweepIsSevenPrimitivesFiveHeightsEightYawsTwoTripods) {
+  const CollectionProtocol p = defaultCollectionProtocol(CollectionStrategy::kPrimitives);
+  EXPECT_EQ(p.primitives.configurationCount(), 7u * 5u * 8u * 2u);
+  EXPECT_EQ(p.trialCount(), 560u);
+  EXPECT_EQ(defaultCollectionProtocol(CollectionStrategy::kRandom).trialCount(), 100u);
+  const CollectionProtocol quick = defaultCollectionProtocol(CollectionStrategy::kPrimitives, true);
+  EXPECT_EQ(quick.trialCount(), 7u * 3u * 4u * 2u);
+}
+
+TEST(CollectionProtocol, ConfigurationsRunTripodFastestAndKindSlowest) {
+  const PrimitiveStrategyParams p;
+  const PrimitiveConfiguration first = primitiveConfiguration(p, 0);
+  EXPECT_EQ(first.kind, PrimitiveKind::kFlat);
+  EXPECT_EQ(first.height, 0.0);
+  EXPECT_EQ(first.yaw_deg, 0.0);
+  EXPECT_EQ(first.tripod, 0);
+  EXPECT_EQ(primitiveConfiguration(p, 1).tripod, 1);
+  EXPECT_EQ(primitiveConfiguration(p, 2).yaw_deg, 45.0);
+  EXPECT_EQ(primitiveConfiguration(p, 16).height, 0.01);
+  EXPECT_EQ(primitiveConfiguration(p, 80).kind, PrimitiveKind::kSlope);
+  const PrimitiveConfiguration last = primitiveConfiguration(p, 559);
+  EXPECT_EQ(last.kind, PrimitiveKind::kRidge);
+  EXPECT_EQ(last.height, 0.04);
+  EXPECT_EQ(last.yaw_deg, 315.0);
+  EXPECT_EQ(last.tripod, 1);
+  EXPECT_EQ(last.sweep, 0u);
+  // Past one sweep, the sweep repeats.
+  const PrimitiveConfiguration again = primitiveConfiguration(p, 560 + 81);
+  EXPECT_EQ(again.sweep, 1u);
+  EXPECT_EQ(again.kind, PrimitiveKind::kSlope);
+  EXPECT_EQ(again.tripod, 1);
+}
+
+TEST(CollectionProtocol, RefusesOutOfRangeValues) {
+  CollectionProtocol p = defaultCollectionProtocol(CollectionStrategy::kPrimitives);
+  p.primitives.heights = {0.05};
+  EXPECT_THROW(p.validate(), InputError);
+  p = defaultCollectionProtocol(CollectionStrategy::kPrimitives);
+  p.primitives.kinds.clear();
+  EXPECT_THROW(p.validate(), InputError);
+  p = defaultCollectionProtocol(CollectionStrategy::kRandom);
+  p.random.distance = 0.0;
+  EXPECT_THROW(p.validate(), InputError);
+  p.random.distance = 0.3;
+  p.random.rough.amplitude = -1.0;
+  EXPECT_THROW(p.validate(), InputError);
+  EXPECT_THROW((void)parseCollectionStrategy("grid"), InputError);
+  EXPECT_EQ(parseCollectionStrategy("primitives"), CollectionStrategy::kPrimitives);
+}
+
+TEST(CollectionProtocol, DescriptionIdentifiesTheExperiment) {
+  CollectionProtocol a = defaultCollectionProtocol(CollectionStrategy::kRandom);
+  CollectionProtocol b = a;
+  EXPECT_EQ(protocolDescription(a), protocolDescription(b));
+  b.seed = 2;
+  EXPECT_NE(protocolDescription(a), protocolDescription(b));
+  b = a;
+  b.random.distance = 0.4;
+  EXPECT_NE(protocolDescription(a), protocolDescription(b));
+  const nlohmann::json j = nlohmann::json::parse(protocolDescription(a));
+  EXPECT_EQ(j.at("strategy"), "random");
+  EXPECT_EQ(j.at("trials"), 100);
+  EXPECT_EQ(j.at("seed"), 1);
+  // trials = 0 means the default count: the same experiment as asking for it.
+  b = a;
+  b.trials = 100;
+  EXPECT_EQ(protocolDescription(a), protocolDescription(b));
+}
+
+}  // namespace
+}  // namespace foothold

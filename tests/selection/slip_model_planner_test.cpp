@@ -1,0 +1,112 @@
+#include "foothold/selection/slip_model_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "foothold/core/error.hpp"
+#include "foothold/features/terrain_descriptors.hpp"
+#include "selection/selection_fixtures.hpp"
+
+namespace foothold {
+namespace {
+
+using testing::kResolution;
+using testing::stepMap;
+
+constexpr int kEdgeCol = 30;
+const Eigen::Vector2d kOnTheEdge(kEdgeCol* kResolution, 30 * kResolution);
+
+// slip = 0.05 + 4·drop_r30mm + 2·k2_5x5, fitted exactly by a linear model
+// (no penalty, no clamp) from a grid of input values.
+std::shared_ptr<const SlipModel> dropPenaltyModel() {
+  SlipDataset data;
+  data.input_names = {"drop_r30mm", "k2_5x5"};
+  for (int a = 0; a <= 10; ++a) {
+    for (int b = 0; b <= 10; ++b) {
+      const double drop = 0.005 * a;
+      const double k2 = 0.002 * b;
+      data.inputs.push_back(drop);
+      data.inputs.push_back(k2);
+      data.slip.push_back(0.05 + 4.0 * drop + 2.0 * k2);
+      data.source_rows.push_back(data.slip.size() - 1);
+    }
+  }
+  SlipModelOptions options;
+  options.basis = SlipBasisKind::kPolynomial;
+  options.degree = 1;
+  options.ridge_lambda = 0.0;
+  options.clamp = false;
+  return std::make_shared<const SlipModel>(SlipModel::fit(data, options));
+}
+
+// The model's Q over the window by brute force, one cell at a time, equals
+// the selector's, and the choice is its least Q (ties: nearer, then first).
+TEST(SlipModelPlanner, ChoosesTheLeastQOfThePerCellDescriptors) {
+  HeightGrid map = stepMap(kEdgeCol, 0.03);
+  for (int r = 0; r < map.rows(); ++r) {
+    for (int c = 0; c < map.cols(); ++c)
+      map(r, c) += 1e-4 * r;  // a slight tilt: no two cells alike
+  }
+  const auto model = dropPenaltyModel();
+  SlipModelPlanner selector(model);
+  SelectionWorkspace ws;
+  const FootholdChoice choice = selector.choose({.map = map, .nominal_xy = kOnTheEdge}, ws);
+  ASSERT_TRUE(choice.found);
+  double best = std::numeric_limits<double>::infinity();
+  int best_index = -1;
+  for (int i = 0; i < static_cast<int>(ws.q.size()); ++i) {
+    const CellIndex cell = ws.features.mapCell(i / 15, i % 15);
+    if (!map.geometry().contains(cell)) {
+      EXPECT_EQ(ws.exclusion[static_cast<std::size_t>(i)], ExclusionReason::kUnknown);
+      continue;
+    }
+    const DescriptorVector d = computeDescriptors(map, nullptr, cell);
+    const std::array<double, 2> x{d[static_cast<std::size_t>(Descriptor::kDrop30mm)],
+                                  d[static_cast<std::size_t>(Descriptor::kK2Mean5x5)]};
+    const double q = model->predict(x) + 8.0 * coefficientK4(map.geometry(), cell, kOnTheEdge);
+    if (std::isnan(q)) continue;
+    EXPECT_NEAR(ws.q[static_cast<std::size_t>(i)], q, 1e-12) << i;
+    if (q < best) {
+      best = q;
+      best_index = i;
+    }
+  }
+  EXPECT_EQ(choice.window_index, best_index);
+  // The model's penalty keeps the foot out of the 3 cm zone above the cliff
+  // (only the tilt's millimetre is left of the drop).
+  const DescriptorVector chosen = computeDescriptors(map, nullptr, choice.cell);
+  EXPECT_LT(chosen[static_cast<std::size_t>(Descriptor::kDrop30mm)], 0.001);
+}
+
+TEST(SlipModelPlanner, UnknownCellsAreExcluded) {
+  HeightGrid map = stepMap(kEdgeCol, 0.0);
+  map(30, 30) = std::numeric_limits<double>::quiet_NaN();
+  SlipModelPlanner selector(dropPenaltyModel());
+  SelectionWorkspace ws;
+  const FootholdChoice choice = selector.choose({.map = map, .nominal_xy = kOnTheEdge}, ws);
+  ASSERT_TRUE(choice.found);
+  EXPECT_NE(choice.cell, (CellIndex{30, 30}));
+  EXPECT_EQ(ws.exclusion[7 * 15 + 7], ExclusionReason::kUnknown);
+}
+
+TEST(SlipModelPlanner, RefusesAnInputItCannotCompute) {
+  SlipDataset data;
+  data.input_names = {"wetness"};
+  for (int i = 0; i < 10; ++i) {
+    data.inputs.push_back(i);
+    data.slip.push_back(0.1 * i);
+    data.source_rows.push_back(static_cast<std::size_t>(i));
+  }
+  SlipModelOptions options;
+  options.basis = SlipBasisKind::kPolynomial;
+  options.degree = 1;
+  const auto model = std::make_shared<const SlipModel>(SlipModel::fit(data, options));
+  EXPECT_THROW(SlipModelPlanner{model}, InputError);
+  EXPECT_THROW(SlipModelPlanner{nullptr}, InputError);
+}
+
+}  // namespace
+}  // namespace foothold

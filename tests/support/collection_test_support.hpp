@@ -1,0 +1,58 @@
+// Support for the harness and experiments tests: a scratch directory per test, whole-file
+// reads, running the built `foothold` tool, and small protocols that keep the
+// simulated walks short.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "foothold/harness/collection_protocol.hpp"
+#include "support/cli_runner.hpp"
+#include "support/scratch_directory.hpp"
+
+namespace foothold::testing_support {
+
+namespace fs = std::filesystem;
+
+/// A fresh directory named after the running test, removed afterwards (`dir_`).
+using ScratchDirectory = test_support::ScratchTest;
+
+inline std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+using test_support::CliResult;
+using test_support::runCli;
+
+/// A random-strategy protocol of `trials` short walks (0.12 m: three body steps).
+inline CollectionProtocol smallRandomProtocol(std::size_t trials, std::uint64_t seed = 7) {
+  CollectionProtocol p = defaultCollectionProtocol(CollectionStrategy::kRandom);
+  p.trials = trials;
+  p.seed = seed;
+  p.random.distance = 0.12;
+  return p;
+}
+
+/// A primitive sweep of one kind at one height and yaw (two trials: the tripods).
+inline CollectionProtocol smallPrimitiveProtocol(PrimitiveKind kind, double height, double yaw_deg,
+                                                 std::uint64_t seed = 7) {
+  CollectionProtocol p = defaultCollectionProtocol(CollectionStrategy::kPrimitives);
+  p.seed = seed;
+  p.primitives.kinds = {kind};
+  p.primitives.heights = {height};
+  p.primitives.yaws_deg = {yaw_deg};
+  return p;
+}
+
+}  // namespace foothold::testing_support
