@@ -9,5 +9,4 @@ if(TARGET foothold_selection)
 endif()
 foothold_add_module(control
   SOURCES ${control_sources}
-  DEPENDS ${control_depends}
-  PRIVATE_DEPENDS yaml-cpp)
+  DEPENDS ${control_depends})

@@ -1,15 +1,13 @@
 #include "foothold/control/gait_params.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "foothold/core/angles.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/core/text_file.hpp"
+#include "foothold/core/yaml_reader.hpp"
 
 namespace foothold {
 namespace {
@@ -69,97 +67,40 @@ void GaitParams::validate() const {
 }
 
 GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) {
-  const std::string prefix = std::string(source) + ": ";
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml_text));
-  } catch (const YAML::Exception& e) {
-    throw InputError(prefix + "not valid YAML: " + e.what());
-  }
+  YamlSection root = YamlSection::parse(yaml_text, std::string(source));
   GaitParams p;
-  if (root.IsNull()) return p;  // an empty file keeps every default
-  if (!root.IsMap()) throw InputError(prefix + "document must be a mapping");
+  root.read("step_length", p.step_length);
+  root.read("lateral_step_length", p.lateral_step_length);
+  root.readDegrees("turn_step_deg", p.turn_step);
+  root.read("step_height", p.step_height);
+  root.read("cycle_time", p.cycle_time);
+  root.read("trunk_height", p.trunk_height);
 
-  struct Field {
-    const char* key;
-    double* target;
-    double scale;
-  };
-  const Field fields[] = {
-      {"step_length", &p.step_length, 1.0},
-      {"lateral_step_length", &p.lateral_step_length, 1.0},
-      {"turn_step_deg", &p.turn_step, kRadiansPerDegree},
-      {"step_height", &p.step_height, 1.0},
-      {"cycle_time", &p.cycle_time, 1.0},
-      {"touchdown_angle_deg", &p.touchdown_angle, kRadiansPerDegree},
-      {"approach_distance", &p.approach_distance, 1.0},
-      {"touchdown_speed", &p.touchdown_speed, 1.0},
-      {"max_reach_depth", &p.max_reach_depth, 1.0},
-      {"press_depth", &p.press_depth, 1.0},
-      {"adjust_speed", &p.adjust_speed, 1.0},
-      {"adjust_clearance", &p.adjust_clearance, 1.0},
-      {"swing_margin", &p.swing_margin, 1.0},
-      {"swing_end_radius", &p.swing_end_radius, 1.0},
-      {"trunk_terrain_clearance", &p.trunk_terrain_clearance, 1.0},
-      {"trunk_support_clearance", &p.trunk_support_clearance, 1.0},
-      {"foot_support_radius", &p.foot_support_radius, 1.0},
-      {"foot_support_drop", &p.foot_support_drop, 1.0},
-      {"height_rate", &p.height_rate, 1.0},
-      {"height_search_step", &p.height_search_step, 1.0},
-      {"levelling_gain", &p.levelling_gain, 1.0},
-      {"max_levelling_deg", &p.max_levelling, kRadiansPerDegree},
-      {"stand_time", &p.stand_time, 1.0},
-  };
-  auto asNumber = [&](const YAML::Node& node, const std::string& key) {
-    if (!node.IsScalar()) throw InputError(prefix + key + ": must be a number");
-    try {
-      return node.as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(prefix + key + ": must be a number, got '" + node.Scalar() + "'");
-    }
-  };
-  for (const auto& entry : root) {
-    std::string key;
-    try {
-      key = entry.first.as<std::string>();
-    } catch (const YAML::Exception&) {
-      throw InputError(prefix + "a key is not a string");
-    }
-    bool known = false;
-    for (const Field& f : fields) {
-      if (key == f.key) {
-        *f.target = asNumber(entry.second, key) * f.scale;
-        known = true;
-      }
-    }
-    if (key == "trunk_height") {
-      p.trunk_height = asNumber(entry.second, key);
-      known = true;
-    } else if (key == "swing_over_mapped_terrain") {
-      if (!entry.second.IsScalar()) throw InputError(prefix + key + ": must be true or false");
-      try {
-        p.swing_over_mapped_terrain = entry.second.as<bool>();
-      } catch (const YAML::Exception&) {
-        throw InputError(prefix + key + ": must be true or false, got '" + entry.second.Scalar() +
-                         "'");
-      }
-      known = true;
-    } else if (key == "select_at") {
-      if (!entry.second.IsScalar()) throw InputError(prefix + key + ": must be a string");
-      try {
-        p.select_at = parseFootholdTiming(entry.second.Scalar());
-      } catch (const InputError& e) {
-        throw InputError(prefix + key + ": " + e.what());
-      }
-      known = true;
-    }
-    if (!known) throw InputError(prefix + key + ": unknown key");
-  }
-  try {
-    p.validate();
-  } catch (const InputError& e) {
-    throw InputError(prefix + e.what());
-  }
+  root.readDegrees("touchdown_angle_deg", p.touchdown_angle);
+  root.read("approach_distance", p.approach_distance);
+  root.read("touchdown_speed", p.touchdown_speed);
+  root.read("max_reach_depth", p.max_reach_depth);
+  root.read("press_depth", p.press_depth);
+  root.read("adjust_speed", p.adjust_speed);
+  root.read("adjust_clearance", p.adjust_clearance);
+
+  root.read("swing_margin", p.swing_margin);
+  root.read("swing_over_mapped_terrain", p.swing_over_mapped_terrain);
+  root.read("swing_end_radius", p.swing_end_radius);
+  root.readEnum("select_at", p.select_at, parseFootholdTiming);
+
+  root.read("trunk_terrain_clearance", p.trunk_terrain_clearance);
+  root.read("trunk_support_clearance", p.trunk_support_clearance);
+  root.read("foot_support_radius", p.foot_support_radius);
+  root.read("foot_support_drop", p.foot_support_drop);
+  root.read("height_rate", p.height_rate);
+  root.read("height_search_step", p.height_search_step);
+
+  root.read("levelling_gain", p.levelling_gain);
+  root.readDegrees("max_levelling_deg", p.max_levelling);
+  root.read("stand_time", p.stand_time);
+  root.finish();
+  root.withSource([&] { p.validate(); });
   return p;
 }
 

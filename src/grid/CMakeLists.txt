@@ -1,4 +1,4 @@
 foothold_add_module(grid
   SOURCES grid.cpp map_io.cpp
   DEPENDS foothold::core Eigen3::Eigen
-  PRIVATE_DEPENDS yaml-cpp PNG::PNG)
+  PRIVATE_DEPENDS PNG::PNG)

@@ -1,7 +1,6 @@
 #include "foothold/grid/map_io.hpp"
 
 #include <png.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
@@ -19,6 +18,8 @@
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/core/text_file.hpp"
+#include "foothold/core/yaml_reader.hpp"
 
 namespace foothold {
 namespace {
@@ -44,57 +45,20 @@ struct Sidecar {
   std::optional<double> max_height;
 };
 
-double finiteScalar(const YAML::Node& node, const std::string& key,
-                    const std::filesystem::path& path) {
-  try {
-    const double value = node.as<double>();
-    if (!std::isfinite(value)) fail(path, "'" + key + "' must be a finite number");
-    return value;
-  } catch (const YAML::Exception&) {
-    fail(path, "'" + key + "' must be a number");
-  }
-}
-
 std::optional<Sidecar> readSidecar(const std::filesystem::path& map_path) {
   const std::filesystem::path path = sidecarPath(map_path);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return std::nullopt;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError("sidecar '" + path.string() + "': not valid YAML: " + e.what());
-  }
-  if (!root.IsMap()) throw InputError("sidecar '" + path.string() + "': expected a mapping");
+  YamlSection root =
+      YamlSection::parse(readTextFile(path, "sidecar"), "sidecar '" + path.string() + "'");
   Sidecar sidecar;
-  for (const auto& entry : root) {
-    if (!entry.first.IsScalar()) {
-      throw InputError("sidecar '" + path.string() + "': every key must be a plain name");
-    }
-    const std::string key = entry.first.Scalar();
-    if (key == "resolution") {
-      sidecar.resolution = finiteScalar(entry.second, key, path);
-      if (*sidecar.resolution <= 0.0) {
-        throw InputError("sidecar '" + path.string() + "': resolution must be positive, got " +
-                         formatNumber(*sidecar.resolution));
-      }
-    } else if (key == "origin") {
-      if (!entry.second.IsSequence() || entry.second.size() != 2) {
-        throw InputError("sidecar '" + path.string() + "': origin must be [x, y] in metres");
-      }
-      sidecar.origin = Eigen::Vector2d(finiteScalar(entry.second[0], "origin[0]", path),
-                                       finiteScalar(entry.second[1], "origin[1]", path));
-    } else if (key == "min_height") {
-      sidecar.min_height = finiteScalar(entry.second, key, path);
-    } else if (key == "max_height") {
-      sidecar.max_height = finiteScalar(entry.second, key, path);
-    } else {
-      throw InputError("sidecar '" + path.string() + "': unknown key '" + key +
-                       "' (known: resolution, origin, min_height, max_height)");
-    }
-  }
-  if (!sidecar.resolution) {
-    throw InputError("sidecar '" + path.string() + "': missing key 'resolution'");
+  sidecar.resolution = root.require<double>("resolution");
+  root.read("origin", sidecar.origin);
+  root.read("min_height", sidecar.min_height);
+  root.read("max_height", sidecar.max_height);
+  root.finish();
+  if (*sidecar.resolution <= 0.0) {
+    root.fail("resolution must be positive, got " + formatNumber(*sidecar.resolution));
   }
   return sidecar;
 }

@@ -10,4 +10,4 @@ foothold_add_module(mapping
     online_terrain_map.cpp
     scan_summary.cpp
   DEPENDS foothold::grid Eigen3::Eigen
-  PRIVATE_DEPENDS yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

@@ -133,11 +133,11 @@ TEST_F(MapIoTest, BadSidecarsAreRejected) {
   write("neg.yaml", "resolution: -0.01\norigin: [0, 0]\n");
   expectLoadError(write("neg.csv", "1\n"), "resolution must be positive");
   write("nores.yaml", "origin: [0, 0]\n");
-  expectLoadError(write("nores.csv", "1\n"), "missing key 'resolution'");
+  expectLoadError(write("nores.csv", "1\n"), "resolution: missing required key");
   write("typo.yaml", "resolution: 0.01\norigon: [0, 0]\n");
-  expectLoadError(write("typo.csv", "1\n"), "unknown key 'origon'");
+  expectLoadError(write("typo.csv", "1\n"), "origon: unknown key");
   write("origin.yaml", "resolution: 0.01\norigin: [0]\n");
-  expectLoadError(write("origin.csv", "1\n"), "origin must be [x, y]");
+  expectLoadError(write("origin.csv", "1\n"), "origin: must be a list of 2 numbers");
   // Found by fuzzing (tests/fuzz/corpus/fuzz_map_csv/complex_key): a key
   // that is itself a mapping escaped as a YAML conversion error (exit 1).
   write("complex.yaml", "? esolutiin: 0.01\norigin: [ , 0]\n");

@@ -83,15 +83,17 @@ TEST(MappingConfig, ReadsValuesAndConvertsDegrees) {
 }
 
 TEST(MappingConfig, UnknownKeysAreNamed) {
-  EXPECT_NE(inputErrorOf([] { (void)parseSensorParams("frame_rat: 30\n"); }).find("'frame_rat'"),
+  EXPECT_NE(inputErrorOf([] {
+              (void)parseSensorParams("frame_rat: 30\n");
+            }).find("frame_rat: unknown key"),
             std::string::npos);
   EXPECT_NE(inputErrorOf([] {
               (void)parseSensorParams("projector: {colour: red}\n");
-            }).find("'projector.colour'"),
+            }).find("projector.colour: unknown key"),
             std::string::npos);
   EXPECT_NE(inputErrorOf([] {
               (void)parseElevationMapParams("resolution: 0.01\n");
-            }).find("'resolution'"),
+            }).find("resolution: unknown key"),
             std::string::npos);
 }
 
@@ -102,22 +104,24 @@ TEST(MappingConfig, BadValuesAreNamed) {
             std::string::npos);
   EXPECT_NE(inputErrorOf([] {
               (void)parseSensorParams("frame_rate: fast\n");
-            }).find("'frame_rate' must be a number, got 'fast'"),
+            }).find("frame_rate: must be a number, got 'fast'"),
             std::string::npos);
   EXPECT_NE(inputErrorOf([] {
               (void)parseSensorParams("artifacts: {max_points: 2.5}\n");
-            }).find("'artifacts.max_points' must be an integer"),
+            }).find("artifacts.max_points: must be an integer"),
             std::string::npos);
   EXPECT_NE(inputErrorOf([] {
               (void)parseSensorParams("camera: {position: [1, 2]}\n");
-            }).find("'camera.position' must be a list of 3 numbers"),
+            }).find("camera.position: must be a list of 3 numbers"),
             std::string::npos);
   EXPECT_NE(
-      inputErrorOf([] { (void)parseSensorParams("noise: 3\n"); }).find("'noise' must be a mapping"),
+      inputErrorOf([] { (void)parseSensorParams("noise: 3\n"); }).find("noise: must be a mapping"),
       std::string::npos);
   EXPECT_NE(inputErrorOf([] { (void)parseSensorParams("[1, 2]\n"); }).find("mapping"),
             std::string::npos);
-  EXPECT_NE(inputErrorOf([] { (void)parseSensorParams("? [1, 2]\n: 3\n"); }).find("must be names"),
+  EXPECT_NE(inputErrorOf([] {
+              (void)parseSensorParams("? [1, 2]\n: 3\n");
+            }).find("every key must be a plain name"),
             std::string::npos);
   EXPECT_NE(inputErrorOf([] {
               (void)parseSensorParams("projector: {pitch_deg: [}\n");

@@ -126,7 +126,7 @@ TEST_F(ScanCommand, BadInputIsReportedWithExitCodeTwo) {
   std::ofstream(sensor) << "projector: {pitch: 30}\n";
   RunResult run = runCli(scanArguments(out, "--sensor " + sensor.string()));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("unknown key 'projector.pitch'"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("projector.pitch: unknown key"), std::string::npos) << run.output;
 
   EXPECT_EQ(runCli(scanArguments(out, "--filter median")).exit_code, 2);
   EXPECT_EQ(runCli(scanArguments(out, "--start 1,2,3")).exit_code, 2);

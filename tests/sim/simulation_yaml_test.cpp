@@ -84,11 +84,11 @@ void expectError(const std::string& yaml, const std::string& fragment) {
 
 TEST(SimulationYaml, RejectsBadInput) {
   expectError("solver_iteration: 20\n", "solver_iteration: unknown key");
-  expectError("solver_iterations: 12.5\n", "whole number");
+  expectError("solver_iterations: 12.5\n", "solver_iterations: must be an integer");
   expectError("solver_iterations: 0\n", "solver_iterations");
   expectError("time_step: fast\n", "time_step: must be a number");
-  expectError("time_step: .nan\n", "must be finite");
-  expectError("cfm: .inf\n", "must be finite");
+  expectError("time_step: .nan\n", "time_step: must be a finite number");
+  expectError("cfm: .inf\n", "cfm: must be a finite number");
   expectError("time_step: 0.05\n", "time_step");
   expectError("direct_solver: maybe\n", "direct_solver: must be true or false");
   expectError("fall_angle_deg: 120\n", "fall_angle");
