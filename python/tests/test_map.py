@@ -93,6 +93,19 @@ def test_certainty_layer_is_saved_and_loaded_like_the_scan_output(tmp_path):
     assert foothold.Map.load(tmp_path / "map.csv").certainty is None
 
 
+def test_certainty_is_a_count_from_the_map_to_the_planners():
+    m, heights = map_with_holes()
+    m.certainty = np.where(np.isnan(heights), np.nan, 4.0)
+    assert m.certainty.dtype == np.uint8
+    assert (m.certainty[np.isnan(heights)] == 0).all()
+    assert (m.certainty[~np.isnan(heights)] == 4).all()
+    for bad in (2.5, -1.0, 256.0):
+        values = np.full(heights.shape, 3.0)
+        values[1, 2] = bad
+        with pytest.raises(foothold.InputError, match="row 1, col 2 must be a whole number"):
+            m.certainty = values
+
+
 def test_a_map_the_cli_wrote_loads_as_the_generator_makes_it(tmp_path):
     for extension in (".csv", ".png"):
         out = tmp_path / ("hill" + extension)

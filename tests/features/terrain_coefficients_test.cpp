@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "foothold/core/error.hpp"
+#include "support/analytic_map.hpp"
 
 namespace foothold {
 namespace {
@@ -26,19 +27,7 @@ constexpr double kPi = std::numbers::pi;
 
 HeightGrid makeMap(int rows, int cols, double resolution, Eigen::Vector2d origin,
                    const std::function<double(double, double)>& height) {
-  GridGeometry g;
-  g.rows = rows;
-  g.cols = cols;
-  g.resolution = resolution;
-  g.origin = origin;
-  HeightGrid map(g);
-  for (int i = 0; i < rows; ++i) {
-    for (int j = 0; j < cols; ++j) {
-      const Eigen::Vector2d c = cellCentre(g, {i, j});
-      map(i, j) = height(c.x(), c.y());
-    }
-  }
-  return map;
+  return test_support::analyticMap(rows, cols, resolution, origin, height);
 }
 
 HeightGrid flatMap(int rows, int cols, double z = 0.0) {

@@ -12,6 +12,7 @@
 
 #include "foothold/core/error.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
+#include "support/analytic_map.hpp"
 
 namespace foothold {
 namespace {
@@ -32,19 +33,7 @@ double get(const DescriptorVector& v, D d) {
 
 HeightGrid makeMap(int rows, int cols, const std::function<double(double, double)>& height,
                    double resolution = kRes, Eigen::Vector2d origin = {0.1, -0.2}) {
-  GridGeometry g;
-  g.rows = rows;
-  g.cols = cols;
-  g.resolution = resolution;
-  g.origin = origin;
-  HeightGrid map(g);
-  for (int i = 0; i < rows; ++i) {
-    for (int j = 0; j < cols; ++j) {
-      const Eigen::Vector2d c = cellCentre(g, {i, j});
-      map(i, j) = height(c.x(), c.y());
-    }
-  }
-  return map;
+  return test_support::analyticMap(rows, cols, resolution, origin, height);
 }
 
 /// Mean of |a·dx + b·dy| over the other cells of the (2h+1)² block, by
