@@ -2,11 +2,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
+#include <string_view>
 
 #include "foothold/core/angles.hpp"
 #include "foothold/core/atomic_file.hpp"
@@ -14,6 +17,7 @@
 #include "foothold/core/error.hpp"
 #include "foothold/harness/experiment_seeds.hpp"
 #include "foothold/harness/parallel_trials.hpp"
+#include "foothold/harness/record_journal.hpp"
 #include "foothold/harness/result_json.hpp"
 #include "foothold/learning/cross_validation.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
@@ -52,6 +56,102 @@ ConditionSummary summarise(const EvaluationCondition& condition, std::vector<Eva
   }
   s.std_total_slip = s.runs > 1 ? std::sqrt(squares / (s.runs - 1)) : (s.runs == 1 ? 0.0 : kNaN);
   return s;
+}
+
+nlohmann::json protocolJson(const EvaluationProtocol& p) {
+  return {{"seed", p.seed},
+          {"runs", p.runs},
+          {"distance_m", p.distance},
+          {"terrain",
+           {{"kind", "rough"},
+            {"size_m", {p.terrain_size.x(), p.terrain_size.y()}},
+            {"amplitude_m", p.rough.amplitude},
+            {"feature_length_m", p.rough.feature_length},
+            {"octaves", p.rough.octaves},
+            {"persistence", p.rough.persistence}}},
+          {"map_source", std::string(toString(p.map_source))},
+          {"selector",
+           {{"k", p.selector.k},
+            {"window", p.selector.window},
+            {"q_max", numberOrNull(p.selector.q_max)}}}};
+}
+
+// FNV-1a: a surface's identity in the journal, stable across runs and builds.
+std::uint64_t fingerprint(std::string_view text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string journalIdentity(const std::vector<EvaluationCondition>& conditions,
+                            const EvaluationProtocol& protocol) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const EvaluationCondition& c : conditions) {
+    list.push_back({{"name", c.name},
+                    {"planner", static_cast<int>(c.planner.kind)},
+                    {"flat", c.flat_terrain},
+                    {"unavailable", c.unavailable},
+                    {"surface", c.planner.surface ? fingerprint(c.planner.surface->toJson()) : 0}});
+  }
+  return nlohmann::json{
+      {"evaluation_journal", 1},
+      {"protocol", protocolJson(protocol)},
+      {"certainty",
+       {protocol.selector.certainty.enabled, protocol.selector.certainty.min_certainty,
+        protocol.selector.certainty.exclude_inferred}},
+      {"conditions", list}}
+      .dump();
+}
+
+nlohmann::json runJson(const EvaluationRun& r) {
+  return {{"run", r.run},
+          {"terrain_seed", r.terrain_seed},
+          {"walk_seed", r.walk_seed},
+          {"total_slip", numberOrNull(r.total_slip)},
+          {"mean_slip", numberOrNull(r.mean_slip)},
+          {"slip_samples", r.slip_samples},
+          {"fell", r.fell},
+          {"completed", r.completed},
+          {"steps_not_achievable", r.steps_not_achievable},
+          {"distance", numberOrNull(r.distance)},
+          {"heading_error", numberOrNull(r.heading_error)},
+          {"max_orientation_error", numberOrNull(r.max_orientation_error)},
+          {"wall_time", numberOrNull(r.wall_time)},
+          {"error", r.error}};
+}
+
+double numberOf(const nlohmann::json& j, const char* key) {
+  const nlohmann::json& v = j.at(key);
+  return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+}
+
+EvaluationRun runFromJson(const nlohmann::json& j) {
+  EvaluationRun r;
+  r.run = j.at("run").get<int>();
+  r.terrain_seed = j.at("terrain_seed").get<std::uint64_t>();
+  r.walk_seed = j.at("walk_seed").get<std::uint64_t>();
+  r.total_slip = numberOf(j, "total_slip");
+  r.mean_slip = numberOf(j, "mean_slip");
+  r.slip_samples = j.at("slip_samples").get<int>();
+  r.fell = j.at("fell").get<bool>();
+  r.completed = j.at("completed").get<bool>();
+  r.steps_not_achievable = j.at("steps_not_achievable").get<int>();
+  r.distance = numberOf(j, "distance");
+  r.heading_error = numberOf(j, "heading_error");
+  r.max_orientation_error = numberOf(j, "max_orientation_error");
+  r.wall_time = numberOf(j, "wall_time");
+  r.error = j.at("error").get<std::string>();
+  return r;
+}
+
+// The walks an evaluation keeps from its journal (none without one).
+std::map<std::size_t, EvaluationRun> journaledRuns(const EvaluationJournal& journal,
+                                                   const std::string& identity, std::size_t items) {
+  return recordsToResume<EvaluationRun>(journal.path, journal.resume, identity, items, "evaluation",
+                                        "continue it with the same command", runFromJson);
 }
 
 }  // namespace
@@ -142,7 +242,7 @@ const ConditionSummary* EvaluationResult::find(std::string_view name) const noex
 EvaluationResult runEvaluation(const std::vector<EvaluationCondition>& conditions,
                                const EvaluationProtocol& protocol, int jobs,
                                const std::function<void(std::size_t, std::size_t)>& progress,
-                               const std::atomic<bool>* stop) {
+                               const std::atomic<bool>* stop, const EvaluationJournal& journal) {
   protocol.validate();
   const auto start = std::chrono::steady_clock::now();
   const auto runs = static_cast<std::size_t>(protocol.runs);
@@ -159,18 +259,39 @@ EvaluationResult runEvaluation(const std::vector<EvaluationCondition>& condition
 
   std::vector<std::vector<EvaluationRun>> results(conditions.size(),
                                                   std::vector<EvaluationRun>(runs));
-  std::vector<std::size_t> items;  // condition · runs + run
+  for (const EvaluationCondition& c : conditions) {
+    if (c.unavailable.empty() && c.planner.kind == PlannerSpec::Kind::kLearned &&
+        !c.planner.surface) {
+      throw InputError("evaluation: condition " + c.name + " has no surface");
+    }
+  }
+  const std::string identity = journalIdentity(conditions, protocol);
+  const std::map<std::size_t, EvaluationRun> journaled =
+      journaledRuns(journal, identity, conditions.size() * runs);
+  std::vector<std::size_t> items;  // condition · runs + run, not yet journaled
+  std::size_t total = 0;
   for (std::size_t c = 0; c < conditions.size(); ++c) {
     if (!conditions[c].unavailable.empty()) continue;
-    if (conditions[c].planner.kind == PlannerSpec::Kind::kLearned &&
-        !conditions[c].planner.surface) {
-      throw InputError("evaluation: condition " + conditions[c].name + " has no surface");
+    for (std::size_t r = 0; r < runs; ++r) {
+      ++total;
+      const auto found = journaled.find(c * runs + r);
+      if (found != journaled.end()) {
+        results[c][r] = found->second;
+      } else {
+        items.push_back(c * runs + r);
+      }
     }
-    for (std::size_t r = 0; r < runs; ++r)
-      items.push_back(c * runs + r);
+  }
+  std::optional<RecordJournalWriter> writer;
+  if (!journal.path.empty()) {
+    std::map<std::size_t, nlohmann::json> records;
+    for (const auto& [item, run] : journaled)
+      records.emplace(item, runJson(run));
+    writer.emplace(journal.path, identity, records);
   }
   std::mutex mutex;
-  std::size_t done = 0;
+  std::size_t done = total - items.size();
+  if (progress && done > 0) progress(done, total);
   ParallelOptions parallel;
   parallel.jobs = jobs;
   const auto stopped = [stop] { return stop != nullptr && stop->load(); };
@@ -205,14 +326,20 @@ EvaluationResult runEvaluation(const std::vector<EvaluationCondition>& condition
     } catch (const SimulationError& e) {
       run.error = e.what();
     }
+    // A walk a stop cut short is not a result: it is not journaled.
+    if (stopped()) return;
+    if (writer) writer->append(item, runJson(run));
     const std::lock_guard lock(mutex);
     results[c][r] = std::move(run);
     ++done;
-    if (progress) progress(done, items.size());
+    if (progress) progress(done, total);
   });
   if (stopped()) {
     throw InputError("evaluation interrupted after " + std::to_string(done) + " of " +
-                     std::to_string(items.size()) + " walks; nothing written");
+                     std::to_string(total) + " walks; nothing written" +
+                     (journal.path.empty() ? std::string()
+                                           : "; the finished walks are kept in " +
+                                                 journal.path.string() + " for resuming"));
   }
 
   EvaluationResult result;
@@ -239,21 +366,7 @@ void writeEvaluation(const EvaluationResult& result, const std::filesystem::path
   });
   const EvaluationProtocol& p = result.protocol;
   nlohmann::json j;
-  j["protocol"] = {{"seed", p.seed},
-                   {"runs", p.runs},
-                   {"distance_m", p.distance},
-                   {"terrain",
-                    {{"kind", "rough"},
-                     {"size_m", {p.terrain_size.x(), p.terrain_size.y()}},
-                     {"amplitude_m", p.rough.amplitude},
-                     {"feature_length_m", p.rough.feature_length},
-                     {"octaves", p.rough.octaves},
-                     {"persistence", p.rough.persistence}}},
-                   {"map_source", std::string(toString(p.map_source))},
-                   {"selector",
-                    {{"k", p.selector.k},
-                     {"window", p.selector.window},
-                     {"q_max", numberOrNull(p.selector.q_max)}}}};
+  j["protocol"] = protocolJson(p);
   j["wall_time_s"] = result.wall_time;
   nlohmann::json conditions = nlohmann::json::array();
   for (const ConditionSummary& c : result.conditions) {

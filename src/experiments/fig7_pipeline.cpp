@@ -88,12 +88,16 @@ Fig7PipelineResult runFig7Pipeline(const Fig7PipelineOptions& options) {
   // 3. The comparison.
   ProgressLine line(options.progress,
                     fmt::format("evaluate ({} map)", toString(options.evaluation.map_source)));
+  // Like the collections, the walks resume when the pipeline runs again
+  // with the same directory after a stop or a kill.
+  const EvaluationJournal journal{options.out / (options.stem + ".journal"), true};
   result.evaluation = runEvaluation(
       fig7Conditions(result.surfaces, options.evaluation), options.evaluation, options.jobs,
       [&line](std::size_t done, std::size_t total) { line.update(done, total, 0, "walks"); },
-      options.stop);
+      options.stop, journal);
   line.finish();
   writeEvaluation(result.evaluation, options.out, options.stem);
+  std::filesystem::remove(journal.path);
 
   // 4. The bar chart.
   if (options.plots) {

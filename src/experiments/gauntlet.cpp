@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "foothold/control/walk_path.hpp"
@@ -17,8 +19,10 @@
 #include "foothold/grid/map_io.hpp"
 #include "foothold/harness/experiment_seeds.hpp"
 #include "foothold/harness/parallel_trials.hpp"
+#include "foothold/harness/record_journal.hpp"
 #include "foothold/harness/result_json.hpp"
 #include "foothold/sim/hexapod_simulation.hpp"
+#include "gauntlet_journal.hpp"
 
 namespace foothold {
 namespace {
@@ -74,6 +78,14 @@ GauntletWalk runOneWalk(const GauntletOptions& o, const FamilyScene& scene,
     w.error = e.what();
   }
   return w;
+}
+
+// The walks a resumed benchmark keeps: none without a journal, and a journal
+// that exists is refused unless resuming.
+std::map<std::size_t, GauntletWalk> journaledWalks(const GauntletOptions& o, std::size_t items) {
+  return recordsToResume<GauntletWalk>(o.journal, o.resume, gauntlet_journal::identity(o), items,
+                                       "benchmark", "continue it with --resume",
+                                       gauntlet_journal::walkFromJson);
 }
 
 }  // namespace
@@ -193,22 +205,41 @@ GauntletResult runGauntlet(const GauntletOptions& o) {
   result.seed = o.seed;
   result.map_source = o.map_source;
   result.runs.resize(nf * np * nw);
-  std::vector<std::size_t> items(result.runs.size());
-  for (std::size_t k = 0; k < items.size(); ++k)
-    items[k] = k;
+  const std::map<std::size_t, GauntletWalk> journaled = journaledWalks(o, result.runs.size());
+  std::vector<std::size_t> items;
+  for (std::size_t k = 0; k < result.runs.size(); ++k) {
+    const auto found = journaled.find(k);
+    if (found != journaled.end()) {
+      result.runs[k] = found->second;
+    } else {
+      items.push_back(k);
+    }
+  }
+  std::optional<RecordJournalWriter> journal;
+  if (!o.journal.empty()) {
+    std::map<std::size_t, nlohmann::json> records;
+    for (const auto& [k, w] : journaled)
+      records.emplace(k, gauntlet_journal::walkJson(w));
+    journal.emplace(o.journal, gauntlet_journal::identity(o), records);
+  }
   std::mutex mutex;
-  std::size_t done = 0;
+  std::size_t done = journaled.size();
+  if (o.progress && done > 0) o.progress(done, result.runs.size());
   const std::size_t completed = forEachTrial(items, parallel, [&](std::size_t k) {
     const std::size_t f = k / (np * nw), p = (k / nw) % np, i = k % nw;
     GauntletWalk w = runOneWalk(o, scenes[f * nw + i], o.planners[p], static_cast<int>(i));
+    if (journal) journal->append(k, gauntlet_journal::walkJson(w));
     const std::lock_guard lock(mutex);
     result.runs[k] = std::move(w);
     ++done;
-    if (o.progress) o.progress(done, items.size());
+    if (o.progress) o.progress(done, result.runs.size());
   });
   if (completed < items.size()) {
-    throw InputError("gauntlet: stopped after " + std::to_string(completed) + " of " +
-                     std::to_string(items.size()) + " walks; nothing was written");
+    throw InputError("gauntlet: stopped after " + std::to_string(journaled.size() + completed) +
+                     " of " + std::to_string(result.runs.size()) + " walks; " +
+                     (o.journal.empty() ? std::string("nothing was written")
+                                        : "no results written; the finished walks are kept in " +
+                                              o.journal.string() + " for --resume"));
   }
   for (TerrainFamily f : o.families) {
     for (const GauntletPlanner& p : o.planners)

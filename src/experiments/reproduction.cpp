@@ -199,11 +199,17 @@ void runGauntletStage(ReproductionRun& run, const Plotter& plot) {
     line.update(done, total, 0, "walks");
   };
   g.stop_requested = [&options] { return options.stop != nullptr && options.stop->load(); };
-  run.gauntlet = runGauntlet(g);
-  line.finish();
+  // Walk by walk, like the collections: a stopped or killed run continues
+  // from the journal when run again with the same directory.
   const std::filesystem::path dir = options.out / "gauntlet";
   createDirectories(dir);
+  g.journal = dir / "gauntlet.journal";
+  g.resume = true;
+  g.journal_context = "reproduce; learned=" + (run.best() ? run.best()->variant.name : "none");
+  run.gauntlet = runGauntlet(g);
+  line.finish();
   writeGauntlet(*run.gauntlet, dir);
+  std::filesystem::remove(g.journal);
   run.stages.gauntlet = secondsSince(t);
   const auto tf = Clock::now();
   addProblems(run, writeGauntletReport(*run.gauntlet, dir, plot.tool()));

@@ -1,7 +1,7 @@
 foothold_add_module(harness
   SOURCES walk_run.cpp fall_cause.cpp shipped_files.cpp parallel_trials.cpp progress_line.cpp
           experiment_seeds.cpp collection_protocol.cpp sample_collector.cpp sample_files.cpp
-          sample_journal.cpp sample_collection.cpp
+          sample_journal.cpp sample_collection.cpp record_journal.cpp
   DEPENDS foothold::recording foothold::sim foothold::control foothold::selection foothold::learning
           foothold::mapping foothold::terrain foothold::robot foothold::grid foothold::core
           Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "foothold/core/error.hpp"
@@ -114,13 +115,19 @@ TEST(Fig7Conditions, ComeInThePapersOrderWithUnavailableSurfacesMarked) {
 
 class Fig7Evaluation : public ScratchDirectory {};
 
-TEST_F(Fig7Evaluation, WalksEveryConditionOnTheSameTerrainsAndWritesTheTable) {
-  std::vector<LearnedSurface> surfaces{
-      learnSurface(paperSurfaceVariants()[2], syntheticSamples(2000))};
+// Two runs of 8 cm on 1 m terrains: walks of a second or two.
+EvaluationProtocol shortProtocol() {
   EvaluationProtocol protocol;
   protocol.runs = 2;
   protocol.distance = 0.08;
   protocol.terrain_size = {1.0, 1.0};
+  return protocol;
+}
+
+TEST_F(Fig7Evaluation, WalksEveryConditionOnTheSameTerrainsAndWritesTheTable) {
+  std::vector<LearnedSurface> surfaces{
+      learnSurface(paperSurfaceVariants()[2], syntheticSamples(2000))};
+  const EvaluationProtocol protocol = shortProtocol();
   std::vector<EvaluationCondition> conditions = fig7Conditions(surfaces, protocol);
   conditions.erase(conditions.begin() + 2, conditions.begin() + 4);  // keep the walks few
   EvaluationCondition missing;
@@ -166,6 +173,56 @@ TEST_F(Fig7Evaluation, WalksEveryConditionOnTheSameTerrainsAndWritesTheTable) {
   EXPECT_EQ(j.at("conditions")[1].at("per_run").size(), 2u);
   EXPECT_EQ(j.at("conditions")[3].at("unavailable"), "not learned: no data");
   EXPECT_EQ(j.at("protocol").at("runs"), 2);
+}
+
+TEST_F(Fig7Evaluation, AStoppedEvaluationResumesFromItsJournalToTheSameResult) {
+  std::vector<LearnedSurface> surfaces{
+      learnSurface(paperSurfaceVariants()[2], syntheticSamples(2000))};
+  const EvaluationProtocol protocol = shortProtocol();
+  std::vector<EvaluationCondition> conditions = fig7Conditions(surfaces, protocol);
+  conditions.erase(conditions.begin(), conditions.begin() + 4);  // the learned one only
+  const EvaluationResult reference = runEvaluation(conditions, protocol, 1);
+
+  const EvaluationJournal journal{dir_ / "fig7.journal", true};
+  std::atomic<bool> stop{false};
+  EXPECT_THROW((void)runEvaluation(
+                   conditions, protocol, 1, [&stop](std::size_t, std::size_t) { stop = true; },
+                   &stop, journal),
+               InputError);
+  std::istringstream lines(readFile(journal.path));
+  std::string identity, first, second;
+  std::getline(lines, identity);
+  ASSERT_TRUE(std::getline(lines, first));
+  EXPECT_FALSE(std::getline(lines, second));  // one walk journaled, the stopped one not
+  const nlohmann::json record = nlohmann::json::parse(first);
+
+  // Without resuming, a journal is refused; with another protocol, too.
+  EXPECT_THROW((void)runEvaluation(conditions, protocol, 1, {}, nullptr, {journal.path, false}),
+               InputError);
+  EvaluationProtocol other = protocol;
+  other.distance = 0.09;
+  EXPECT_THROW((void)runEvaluation(conditions, other, 1, {}, nullptr, journal), InputError);
+
+  std::vector<std::size_t> reported;
+  const EvaluationResult resumed = runEvaluation(
+      conditions, protocol, 2,
+      [&reported](std::size_t done, std::size_t) { reported.push_back(done); }, nullptr, journal);
+  EXPECT_EQ(reported, (std::vector<std::size_t>{1, 2}));
+  const auto item = record.at("item").get<std::size_t>();
+  EXPECT_EQ(resumed.conditions[0].per_run[item].wall_time,
+            record.at("record").at("wall_time").get<double>());  // kept, not walked again
+  EXPECT_EQ(resumed.conditions[0].mean_total_slip, reference.conditions[0].mean_total_slip);
+  for (std::size_t r = 0; r < 2; ++r) {
+    const EvaluationRun& a = reference.conditions[0].per_run[r];
+    const EvaluationRun& b = resumed.conditions[0].per_run[r];
+    EXPECT_EQ(a.total_slip, b.total_slip);
+    EXPECT_EQ(a.mean_slip, b.mean_slip);
+    EXPECT_EQ(a.slip_samples, b.slip_samples);
+    EXPECT_EQ(a.heading_error, b.heading_error);
+    EXPECT_EQ(a.max_orientation_error, b.max_orientation_error);
+    EXPECT_EQ(a.distance, b.distance);
+    EXPECT_EQ(a.terrain_seed, b.terrain_seed);
+  }
 }
 
 TEST(Fig7EvaluationProtocol, RefusesBadValues) {

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -76,7 +78,8 @@ TEST(GauntletOptionsTest, RefusesAnEmptyOrRepeatedPlan) {
   EXPECT_THROW(o.validate(), InputError);  // no surface
 }
 
-TEST(GauntletRunTest, ResultsDoNotDependOnTheJobCount) {
+// A plan of 4 short walks: 2 families × 2 planners × 1 walk.
+GauntletOptions smallPlan() {
   GauntletOptions o;
   o.families = {TerrainFamily::kBlocks, TerrainFamily::kStairs};
   o.planners = {{"nominal", parsePlannerSpec("nominal")},
@@ -84,6 +87,11 @@ TEST(GauntletRunTest, ResultsDoNotDependOnTheJobCount) {
   o.walks = 1;
   o.seed = 3;
   o.jobs = 1;
+  return o;
+}
+
+TEST(GauntletRunTest, ResultsDoNotDependOnTheJobCount) {
+  GauntletOptions o = smallPlan();
   const GauntletResult one = runGauntlet(o);
   o.jobs = 2;
   const GauntletResult two = runGauntlet(o);
@@ -101,6 +109,127 @@ TEST(GauntletRunTest, ResultsDoNotDependOnTheJobCount) {
   // Every planner walks the same scenes.
   EXPECT_EQ(one.runs[0].scene_seed, one.runs[1].scene_seed);
   EXPECT_EQ(one.runs[0].walk_seed, one.runs[1].walk_seed);
+}
+
+// The small plan, journaled into `journal`.
+GauntletOptions journaledPlan(const fs::path& journal) {
+  GauntletOptions o = smallPlan();
+  o.journal = journal;
+  return o;
+}
+
+// Every field but the wall time, which a resumed walk keeps from its run.
+void expectSameWalks(const GauntletResult& a, const GauntletResult& b) {
+  ASSERT_EQ(a.runs.size(), b.runs.size());
+  for (std::size_t k = 0; k < a.runs.size(); ++k) {
+    const GauntletWalk& x = a.runs[k];
+    const GauntletWalk& y = b.runs[k];
+    EXPECT_EQ(x.family, y.family);
+    EXPECT_EQ(x.planner, y.planner);
+    EXPECT_EQ(x.index, y.index);
+    EXPECT_EQ(x.scene_seed, y.scene_seed);
+    EXPECT_EQ(x.walk_seed, y.walk_seed);
+    EXPECT_EQ(x.completed, y.completed);
+    EXPECT_EQ(x.fell, y.fell);
+    EXPECT_EQ(x.fall_cause.kind, y.fall_cause.kind);
+    EXPECT_EQ(x.start_failed, y.start_failed);
+    EXPECT_EQ(x.error, y.error);
+    EXPECT_EQ(x.slip_samples, y.slip_samples);
+    EXPECT_EQ(x.steps_not_achievable, y.steps_not_achievable);
+    if (std::isfinite(x.mean_slip) || std::isfinite(y.mean_slip)) {
+      EXPECT_EQ(x.mean_slip, y.mean_slip);  // bit for bit, through the journal
+    }
+    EXPECT_EQ(x.heading_error, y.heading_error);
+    EXPECT_EQ(x.distance, y.distance);
+    EXPECT_EQ(x.sim_time, y.sim_time);
+  }
+}
+
+class GauntletJournalTest : public ScratchDirectory {};
+
+TEST_F(GauntletJournalTest, AStoppedBenchmarkResumesToTheResultOfOneThatRanThrough) {
+  GauntletOptions whole = journaledPlan(dir_ / "whole.journal");
+  const GauntletResult reference = runGauntlet(whole);
+
+  GauntletOptions o = journaledPlan(dir_ / "g.journal");
+  bool stop = false;  // raised when the first walk has finished
+  o.progress = [&stop](std::size_t, std::size_t) { stop = true; };
+  o.stop_requested = [&stop] { return stop; };
+  try {
+    (void)runGauntlet(o);
+    FAIL() << "a stopped benchmark returned a result";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("g.journal"), std::string::npos) << e.what();
+  }
+  ASSERT_TRUE(fs::exists(o.journal));
+  // Without --resume the journal is refused, not overwritten.
+  o.stop_requested = nullptr;
+  EXPECT_THROW((void)runGauntlet(o), InputError);
+
+  // The walk the journal holds is kept as it ran (its wall time says so), not run again.
+  std::istringstream lines(readFile(o.journal));
+  std::string identity, first;
+  std::getline(lines, identity);
+  std::getline(lines, first);
+  const nlohmann::json journaled = nlohmann::json::parse(first);
+  const auto item = journaled["item"].get<std::size_t>();
+  const double journaled_wall_time = journaled["record"]["wall_time"].get<double>();
+
+  o.resume = true;
+  std::vector<std::size_t> reported;
+  o.progress = [&reported](std::size_t done, std::size_t) { reported.push_back(done); };
+  const GauntletResult resumed = runGauntlet(o);
+  EXPECT_EQ(reported, (std::vector<std::size_t>{1, 2, 3, 4}));
+  EXPECT_EQ(resumed.runs[item].wall_time, journaled_wall_time);
+  expectSameWalks(reference, resumed);
+  ASSERT_EQ(resumed.cells.size(), reference.cells.size());
+  for (std::size_t c = 0; c < resumed.cells.size(); ++c) {
+    EXPECT_EQ(resumed.cells[c].falls, reference.cells[c].falls);
+  }
+}
+
+TEST_F(GauntletJournalTest, DropsATornLastLineAndRefusesAnotherPlan) {
+  GauntletOptions o = journaledPlan(dir_ / "g.journal");
+  std::size_t finished = 0;  // stop when two walks have finished
+  o.progress = [&finished](std::size_t, std::size_t) { ++finished; };
+  o.stop_requested = [&finished] { return finished >= 2; };
+  EXPECT_THROW((void)runGauntlet(o), InputError);
+  std::string text = readFile(o.journal);
+  ASSERT_EQ(std::count(text.begin(), text.end(), '\n'), 3);  // identity and two walks
+  // A kill in the middle of a write leaves a torn line.
+  {
+    std::ofstream out(o.journal, std::ios::binary | std::ios::app);
+    out << "{\"item\": 3, \"record\": {\"family\"";
+  }
+  o.stop_requested = nullptr;
+  o.resume = true;
+  std::size_t ran = 0;
+  o.progress = [&ran](std::size_t, std::size_t) { ++ran; };
+  (void)runGauntlet(o);
+  EXPECT_EQ(ran, 1u + 2u);
+
+  // Another seed is another plan.
+  GauntletOptions other = journaledPlan(dir_ / "other.journal");
+  other.stop_requested = [] { return true; };
+  EXPECT_THROW((void)runGauntlet(other), InputError);
+  other.stop_requested = nullptr;
+  other.seed = 4;
+  other.resume = true;
+  try {
+    (void)runGauntlet(other);
+    FAIL() << "a journal of another plan was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("belongs to another benchmark"), std::string::npos) << e.what();
+  }
+  // A corrupt line before the last is an error, not a silent skip.
+  GauntletOptions edited = journaledPlan(dir_ / "g.journal");
+  edited.resume = true;
+  {
+    std::ofstream out(edited.journal, std::ios::binary | std::ios::app);
+    out << "not a walk\n"
+        << "{}\n";
+  }
+  EXPECT_THROW((void)runGauntlet(edited), InputError);
 }
 
 class GauntletCommand : public ScratchDirectory {};
@@ -155,6 +284,27 @@ TEST_F(GauntletCommand, WritesEveryFileAndColumnOfATinyPlan) {
     EXPECT_GT(fs::file_size(out / "terrain-pits.png"), 1000u);
     EXPECT_NE(report.find("![mean slip and falls per family](gauntlet.png)"), std::string::npos);
   }
+}
+
+TEST_F(GauntletCommand, ALeftJournalIsContinuedOnlyWithResumeAndOnlyForItsPlan) {
+  const fs::path out = dir_ / "g";
+  fs::create_directories(out);
+  std::ofstream(out / "gauntlet.journal") << "{\"gauntlet_journal\": 1, \"seed\": 99}\n";
+  const std::string args =
+      "gauntlet --walks 1 --families pits --planners nominal --jobs 1 --out " + out.string();
+  auto r = runCli(args);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("continue it with --resume"), std::string::npos) << r.output;
+  r = runCli(args + " --resume");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("belongs to another benchmark"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "gauntlet.csv"));
+
+  fs::remove(out / "gauntlet.journal");
+  r = runCli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "gauntlet.csv"));
+  EXPECT_FALSE(fs::exists(out / "gauntlet.journal"));  // done: nothing left to resume
 }
 
 TEST_F(GauntletCommand, BadInputExitsTwo) {

@@ -4,9 +4,9 @@
 # each harness links libFuzzer's driver. Seed inputs are in corpus/<harness>/.
 #
 # The fuzz build is core-only, so the readers of the simulation's engine
-# file and of a collection's journal and sidecar, which belong to the `sim`
-# and `experiments` modules, are compiled into their harness from their own
-# source files: none of them touches ODE or runs a walk. The viewer
+# file and of a collection's journal and sidecar and the walk journal, which
+# belong to the `sim` and `harness` modules, are compiled into their harness
+# from their own source files: none of them touches ODE or runs a walk. The viewer
 # recording is one of them too.
 find_package(ZLIB REQUIRED)
 set(fuzz_targets fuzz_map_csv fuzz_map_png fuzz_config_yaml fuzz_samples_csv fuzz_model_json
@@ -16,8 +16,9 @@ set(fuzz_extra_sources_fuzz_config_yaml
     ${PROJECT_SOURCE_DIR}/src/sim/simulation_params.cpp)
 set(fuzz_extra_sources_fuzz_recording ${PROJECT_SOURCE_DIR}/src/recording/walk_recording.cpp)
 set(fuzz_extra_sources_fuzz_collection_files
-    ${PROJECT_SOURCE_DIR}/src/experiments/sample_journal.cpp
-    ${PROJECT_SOURCE_DIR}/src/experiments/sample_files.cpp)
+    ${PROJECT_SOURCE_DIR}/src/harness/sample_journal.cpp
+    ${PROJECT_SOURCE_DIR}/src/harness/sample_files.cpp
+    ${PROJECT_SOURCE_DIR}/src/harness/record_journal.cpp)
 foreach(target ${fuzz_targets})
   add_executable(${target} ${target}.cpp ${fuzz_extra_sources_${target}})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,10 +1,12 @@
-// The files and values of a sharded, resumable collection: the first byte
-// picks the reader (the journal OUT.journal, the sample sidecar OUT.json,
-// the --shard value), the rest is its input. The journal is read against
+// The files and values of a sharded, resumable collection, and the walk
+// journal of a resumable evaluation or benchmark: the first byte picks the
+// reader (the journal OUT.journal, the sample sidecar OUT.json, the --shard
+// value, a record journal), the rest is its input. The journal is read against
 // the identity its seeds were written for, so that mutations reach the
 // trial blocks.
 #include <string>
 
+#include "foothold/harness/record_journal.hpp"
 #include "foothold/harness/sample_files.hpp"
 #include "foothold/harness/sample_journal.hpp"
 #include "fuzz_support.hpp"
@@ -14,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   const std::string_view text = fuzz::asText(data + 1, size - 1);
   fuzz::expectReturnOrInputError([&] {
-    switch (data[0] % 3) {
+    switch (data[0] % 4) {
       case 0: {
         static const std::filesystem::path journal = fuzz::scratchFile("s.csv.journal");
         fuzz::writeFile(journal, text);
@@ -31,6 +33,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fuzz::writeFile(sampleSidecarPath(samples), text);
         const SampleFileInfo info = readSampleSidecar(samples);
         if (info.shards.count < 1 || info.shards.indices.empty()) __builtin_trap();
+        break;
+      }
+      case 3: {
+        static const std::filesystem::path journal = fuzz::scratchFile("g.journal");
+        fuzz::writeFile(journal, text);
+        constexpr std::size_t kItems = 8;
+        const auto records = readRecordJournal<int>(
+            journal, R"({"fuzz":1})", kItems, "fuzz run",
+            [](const nlohmann::json& record) { return record.at("v").get<int>(); });
+        for (const auto& [item, value] : records) {
+          if (item >= kItems) __builtin_trap();
+          (void)value;
+        }
         break;
       }
       default: {

@@ -20,6 +20,7 @@
 #include "foothold/control/gait_params.hpp"
 #include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/core/text_file.hpp"
 #include "foothold/experiments/gauntlet.hpp"
 #include "foothold/harness/progress_line.hpp"
 #include "foothold/robot/hexapod_yaml.hpp"
@@ -40,8 +41,24 @@ struct GauntletCommandOptions {
   std::string robot, gait, sim;
   std::string plots;
   std::string out;
+  bool resume = false;
   CLI::Option* walks_option = nullptr;
 };
+
+// What the walks depend on besides the plan: the configuration files' text
+// and the learned planner's file, so that a journal of other settings is
+// refused on --resume.
+std::string journalContext(const GauntletCommandOptions& o) {
+  std::string context;
+  const auto add = [&context](const char* name, const std::string& path) {
+    context += std::string(name) + "=" + (path.empty() ? "" : readTextFile(path, name)) + ";";
+  };
+  add("robot", o.robot);
+  add("gait", o.gait);
+  add("sim", o.sim);
+  context += "surface=" + o.surface;
+  return context;
+}
 
 std::vector<std::string> splitList(const std::string& text, const std::string& option) {
   std::vector<std::string> items;
@@ -123,10 +140,14 @@ void runGauntletCommand(const GauntletCommandOptions& o) {
     line.update(done, total, 0, "walks");
   };
   options.stop_requested = [&interrupt] { return interrupt.raised(); };
+  options.journal = out / "gauntlet.journal";
+  options.resume = o.resume;
+  options.journal_context = journalContext(o);
   const GauntletResult r = runGauntlet(options);
   line.finish();
   writeGauntlet(r, out);
   const std::vector<std::string> problems = writeGauntletReport(r, out, plots.tool);
+  std::filesystem::remove(options.journal);
 
   std::cout << fmt::format("{:<16}{:<11}{:>5}{:>7}{:>8}{:>11}{:>10}{:>14}{:>16}\n", "family",
                            "planner", "runs", "falls", "starts", "mean_slip", "std_slip",
@@ -184,6 +205,9 @@ void addGauntletCommand(CLI::App& app) {
                   "The figure script (default: $FOOTHOLD_PLOTS, else scripts/plots of the source "
                   "tree).");
   sub->add_option("--out", options->out, "Output directory (created).")->required();
+  sub->add_flag("--resume", options->resume,
+                "Continue a stopped or killed benchmark of the same plan and settings from "
+                "OUT/gauntlet.journal: the walks it holds are kept, the others run.");
   sub->callback([options] { runGauntletCommand(*options); });
 }
 

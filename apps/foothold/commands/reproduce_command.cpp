@@ -67,8 +67,9 @@ void addReproduceCommand(CLI::App& app) {
       "Reproduce the paper's results in one run: collect samples (random and primitives), learn "
       "the four surfaces (Figs. 4, 5), assess a window (Fig. 6), compare the planners (Fig. 7, "
       "also on the sensor map), walk the rocky scenario (Figs. 8-10), and write OUT/report.md "
-      "and OUT/report.json with each finding, foothold's number and a verdict. Interrupted "
-      "collections resume when run again with the same OUT. See docs/experiments.md.");
+      "and OUT/report.json with each finding, foothold's number and a verdict. Run again with "
+      "the same OUT after a stop, it keeps the finished collections, Fig. 7 walks and "
+      "benchmark walks. See docs/experiments.md.");
   sub->add_flag("--quick", options->quick,
                 "Smaller protocols (within 10 minutes on 2 cores; the full run within an hour).");
   sub->add_option("--jobs", options->jobs, "Worker threads (default 0: one per core).")

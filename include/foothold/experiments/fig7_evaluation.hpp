@@ -140,15 +140,28 @@ struct EvaluationResult {
   [[nodiscard]] const ConditionSummary* find(std::string_view name) const noexcept;
 };
 
+/// Where an evaluation journals its walks as they finish
+/// (harness/record_journal.hpp), so that a stopped or killed evaluation
+/// continues where it was.
+struct EvaluationJournal {
+  std::filesystem::path path;  ///< the journal file; empty = no journal
+  /// Keep the walks of an existing journal of the same evaluation (the same
+  /// protocol, conditions and surfaces) and run only the others; false: an
+  /// existing journal is an InputError.
+  bool resume = false;
+};
+
 /// Runs every available condition × run on `jobs` threads (0 = one per
 /// core); `progress(done, total)` after each walk (serialised). The result
-/// does not depend on the number of jobs. When `stop` is raised, the
-/// running walks end, no further walk starts, and an InputError says the
-/// evaluation was interrupted (there is no partial result).
+/// does not depend on the number of jobs, nor on whether it was resumed from
+/// `journal`. When `stop` is raised, the running walks end (unjournaled), no
+/// further walk starts, and an InputError says the evaluation was
+/// interrupted (there is no partial result; the journal keeps the finished
+/// walks).
 [[nodiscard]] EvaluationResult runEvaluation(
     const std::vector<EvaluationCondition>& conditions, const EvaluationProtocol& protocol,
     int jobs = 0, const std::function<void(std::size_t, std::size_t)>& progress = {},
-    const std::atomic<bool>* stop = nullptr);
+    const std::atomic<bool>* stop = nullptr, const EvaluationJournal& journal = {});
 
 /// Writes DIR/<stem>.csv (condition,runs,mean_total_slip,std_total_slip,
 /// mean_slip,falls,steps_not_achievable; "nan" for an unavailable condition)

@@ -35,8 +35,9 @@ struct Fig7PipelineOptions {
   std::string stem = "fig7";         ///< names of the result files
   int jobs = 0;                      ///< worker threads; 0 = one per core
   std::ostream* progress = nullptr;  ///< progress lines (a terminal), or nullptr
-  /// Interrupts a collection (its journal is kept for resuming) or the
-  /// evaluation (nothing written).
+  /// Interrupts a collection or the evaluation; their journals (the
+  /// samples' OUT.journal, OUT/<stem>.journal) are kept, and running the
+  /// pipeline again with the same `out` resumes them.
   const std::atomic<bool>* stop = nullptr;
   std::optional<PlotTool> plots;  ///< unset = no figure
 };

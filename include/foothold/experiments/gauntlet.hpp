@@ -59,6 +59,18 @@ struct GauntletOptions {
   /// Asked before each walk starts: true = start no further walk (the result
   /// is then incomplete and runGauntlet throws InputError).
   std::function<bool()> stop_requested;
+  /// Where every finished walk is journaled as it ends (empty: nowhere), so
+  /// that a stopped or killed benchmark can continue (docs/gauntlet.md,
+  /// "Stopping and resuming"). An existing journal is an error unless
+  /// `resume`.
+  std::filesystem::path journal;
+  /// Keep the walks of an existing `journal` (which must belong to this
+  /// plan) and run only the others; without a journal file, start afresh.
+  bool resume = false;
+  /// What the walks depend on besides the plan's fields (the CLI puts the
+  /// robot, gait, simulation and learned-planner files here): part of the
+  /// journal's identity, so that a journal of other settings is refused.
+  std::string journal_context;
 
   /// Throws InputError naming the field when the plan is empty or out of range.
   void validate() const;

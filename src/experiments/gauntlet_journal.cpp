@@ -1,0 +1,107 @@
+#include "gauntlet_journal.hpp"
+
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include "foothold/core/error.hpp"
+#include "foothold/harness/result_json.hpp"
+#include "foothold/robot/leg_id.hpp"
+
+namespace foothold::gauntlet_journal {
+namespace {
+
+using nlohmann::json;
+using result_json::numberOrNull;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double numberOf(const json& j, const char* key) {
+  const json& v = j.at(key);
+  if (v.is_null()) return kNaN;
+  return v.get<double>();
+}
+
+FallCauseKind fallCauseKind(std::string_view name) {
+  if (name == toString(FallCauseKind::kNone)) return FallCauseKind::kNone;
+  for (FallCauseKind kind : kFallCauses) {
+    if (name == toString(kind)) return kind;
+  }
+  throw InputError("unknown fall cause '" + std::string(name) + "'");
+}
+
+}  // namespace
+
+json walkJson(const GauntletWalk& w) {
+  return {{"family", std::string(toString(w.family))},
+          {"planner", w.planner},
+          {"index", w.index},
+          {"scene_seed", w.scene_seed},
+          {"walk_seed", w.walk_seed},
+          {"start_failed", w.start_failed},
+          {"diverged", w.diverged},
+          {"error", w.error},
+          {"completed", w.completed},
+          {"fell", w.fell},
+          {"fall_cause",
+           {{"kind", std::string(toString(w.fall_cause.kind))},
+            {"body_part", w.fall_cause.body_part},
+            {"leg", w.fall_cause.leg},
+            {"time", numberOrNull(w.fall_cause.time)},
+            {"detail", w.fall_cause.detail}}},
+          {"mean_slip", numberOrNull(w.mean_slip)},
+          {"slip_samples", w.slip_samples},
+          {"heading_error", numberOrNull(w.heading_error)},
+          {"distance", numberOrNull(w.distance)},
+          {"steps_not_achievable", w.steps_not_achievable},
+          {"sim_time", numberOrNull(w.sim_time)},
+          {"wall_time", numberOrNull(w.wall_time)}};
+}
+
+GauntletWalk walkFromJson(const json& j) {
+  GauntletWalk w;
+  w.family = parseTerrainFamily(j.at("family").get<std::string>());
+  w.planner = j.at("planner").get<std::string>();
+  w.index = j.at("index").get<int>();
+  w.scene_seed = j.at("scene_seed").get<std::uint64_t>();
+  w.walk_seed = j.at("walk_seed").get<std::uint64_t>();
+  w.start_failed = j.at("start_failed").get<bool>();
+  w.diverged = j.at("diverged").get<bool>();
+  w.error = j.at("error").get<std::string>();
+  w.completed = j.at("completed").get<bool>();
+  w.fell = j.at("fell").get<bool>();
+  const json& cause = j.at("fall_cause");
+  w.fall_cause.kind = fallCauseKind(cause.at("kind").get<std::string>());
+  w.fall_cause.body_part = cause.at("body_part").get<std::string>();
+  w.fall_cause.leg = cause.at("leg").get<int>();
+  w.fall_cause.time = numberOf(cause, "time");
+  w.fall_cause.detail = cause.at("detail").get<std::string>();
+  w.mean_slip = numberOf(j, "mean_slip");
+  w.slip_samples = j.at("slip_samples").get<int>();
+  w.heading_error = numberOf(j, "heading_error");
+  w.distance = numberOf(j, "distance");
+  w.steps_not_achievable = j.at("steps_not_achievable").get<int>();
+  w.sim_time = numberOf(j, "sim_time");
+  w.wall_time = numberOf(j, "wall_time");
+  return w;
+}
+
+std::string identity(const GauntletOptions& o) {
+  json families = json::array();
+  for (TerrainFamily f : o.families)
+    families.push_back(std::string(toString(f)));
+  json planners = json::array();
+  for (const GauntletPlanner& p : o.planners)
+    planners.push_back(p.name);
+  return json{{"gauntlet_journal", 1},
+              {"seed", o.seed},
+              {"walks", o.walks},
+              {"map_source", std::string(toString(o.map_source))},
+              {"planners", planners},
+              {"families", families},
+              {"context", o.journal_context}}
+      .dump();
+}
+
+}  // namespace foothold::gauntlet_journal
