@@ -219,7 +219,8 @@ TEST_F(GauntletJournalTest, DropsATornLastLineAndRefusesAnotherPlan) {
     (void)runGauntlet(other);
     FAIL() << "a journal of another plan was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("belongs to another benchmark"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("belongs to another benchmark"), std::string::npos)
+        << e.what();
   }
   // A corrupt line before the last is an error, not a silent skip.
   GauntletOptions edited = journaledPlan(dir_ / "g.journal");
@@ -305,6 +306,36 @@ TEST_F(GauntletCommand, ALeftJournalIsContinuedOnlyWithResumeAndOnlyForItsPlan) 
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "gauntlet.csv"));
   EXPECT_FALSE(fs::exists(out / "gauntlet.journal"));  // done: nothing left to resume
+}
+
+// walks.csv without its wall-time column (a resumed walk keeps the time of
+// its first run).
+std::string walksWithoutWallTime(const fs::path& file) {
+  std::istringstream in(readFile(file));
+  std::string line, kept;
+  while (std::getline(in, line))
+    kept += line.substr(0, line.rfind(',')) + "\n";
+  return kept;
+}
+
+TEST_F(GauntletCommand, ASignalStopsItAndResumeFinishesTheSameWalks) {
+  const std::string plan =
+      "gauntlet --walks 3 --families pits --planners nominal,heuristic --jobs 1";
+  const fs::path whole = dir_ / "whole";
+  ASSERT_EQ(runCli(plan + " --out " + whole.string()).exit_code, 0);
+
+  const fs::path out = dir_ / "stopped";
+  const test_support::CliResult stopped = test_support::runCliAndTerminate(
+      plan + " --out " + out.string(), (out / "gauntlet.journal").string(), 1.0);
+  EXPECT_EQ(stopped.exit_code, 2) << stopped.output;
+  EXPECT_NE(stopped.output.find("--resume"), std::string::npos) << stopped.output;
+  EXPECT_TRUE(fs::exists(out / "gauntlet.journal"));
+  EXPECT_FALSE(fs::exists(out / "walks.csv"));
+
+  const auto resumed = runCli(plan + " --resume --out " + out.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(walksWithoutWallTime(out / "walks.csv"), walksWithoutWallTime(whole / "walks.csv"));
+  EXPECT_EQ(readFile(out / "gauntlet.csv"), readFile(whole / "gauntlet.csv"));
 }
 
 TEST_F(GauntletCommand, BadInputExitsTwo) {
