@@ -16,6 +16,7 @@
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/harness/experiment_seeds.hpp"
+#include "foothold/harness/json_integers.hpp"
 #include "foothold/harness/parallel_trials.hpp"
 #include "foothold/harness/record_journal.hpp"
 #include "foothold/harness/result_json.hpp"
@@ -130,15 +131,15 @@ double numberOf(const nlohmann::json& j, const char* key) {
 
 EvaluationRun runFromJson(const nlohmann::json& j) {
   EvaluationRun r;
-  r.run = j.at("run").get<int>();
-  r.terrain_seed = j.at("terrain_seed").get<std::uint64_t>();
-  r.walk_seed = j.at("walk_seed").get<std::uint64_t>();
+  r.run = jsonIntegerAt<int>(j, "run");
+  r.terrain_seed = jsonIntegerAt<std::uint64_t>(j, "terrain_seed");
+  r.walk_seed = jsonIntegerAt<std::uint64_t>(j, "walk_seed");
   r.total_slip = numberOf(j, "total_slip");
   r.mean_slip = numberOf(j, "mean_slip");
-  r.slip_samples = j.at("slip_samples").get<int>();
+  r.slip_samples = jsonIntegerAt<int>(j, "slip_samples");
   r.fell = j.at("fell").get<bool>();
   r.completed = j.at("completed").get<bool>();
-  r.steps_not_achievable = j.at("steps_not_achievable").get<int>();
+  r.steps_not_achievable = jsonIntegerAt<int>(j, "steps_not_achievable");
   r.distance = numberOf(j, "distance");
   r.heading_error = numberOf(j, "heading_error");
   r.max_orientation_error = numberOf(j, "max_orientation_error");

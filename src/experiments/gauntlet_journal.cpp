@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "foothold/core/error.hpp"
+#include "foothold/harness/json_integers.hpp"
 #include "foothold/harness/result_json.hpp"
 #include "foothold/robot/leg_id.hpp"
 
@@ -63,9 +64,9 @@ GauntletWalk walkFromJson(const json& j) {
   GauntletWalk w;
   w.family = parseTerrainFamily(j.at("family").get<std::string>());
   w.planner = j.at("planner").get<std::string>();
-  w.index = j.at("index").get<int>();
-  w.scene_seed = j.at("scene_seed").get<std::uint64_t>();
-  w.walk_seed = j.at("walk_seed").get<std::uint64_t>();
+  w.index = jsonIntegerAt<int>(j, "index");
+  w.scene_seed = jsonIntegerAt<std::uint64_t>(j, "scene_seed");
+  w.walk_seed = jsonIntegerAt<std::uint64_t>(j, "walk_seed");
   w.start_failed = j.at("start_failed").get<bool>();
   w.diverged = j.at("diverged").get<bool>();
   w.error = j.at("error").get<std::string>();
@@ -74,14 +75,14 @@ GauntletWalk walkFromJson(const json& j) {
   const json& cause = j.at("fall_cause");
   w.fall_cause.kind = fallCauseKind(cause.at("kind").get<std::string>());
   w.fall_cause.body_part = cause.at("body_part").get<std::string>();
-  w.fall_cause.leg = cause.at("leg").get<int>();
+  w.fall_cause.leg = jsonIntegerAt<int>(cause, "leg");
   w.fall_cause.time = numberOf(cause, "time");
   w.fall_cause.detail = cause.at("detail").get<std::string>();
   w.mean_slip = numberOf(j, "mean_slip");
-  w.slip_samples = j.at("slip_samples").get<int>();
+  w.slip_samples = jsonIntegerAt<int>(j, "slip_samples");
   w.heading_error = numberOf(j, "heading_error");
   w.distance = numberOf(j, "distance");
-  w.steps_not_achievable = j.at("steps_not_achievable").get<int>();
+  w.steps_not_achievable = jsonIntegerAt<int>(j, "steps_not_achievable");
   w.sim_time = numberOf(j, "sim_time");
   w.wall_time = numberOf(j, "wall_time");
   return w;

@@ -11,6 +11,7 @@
 
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/harness/json_integers.hpp"
 
 namespace foothold {
 namespace {
@@ -145,17 +146,17 @@ SampleFileInfo readSampleSidecar(const std::filesystem::path& samples) {
     if (j.at("format").get<std::string>() != kSidecarFormat) {
       throw InputError(path.string() + ": not a foothold sample sidecar");
     }
-    if (j.at("format_version").get<int>() > kSidecarVersion) {
+    if (jsonIntegerAt<int>(j, "format_version") > kSidecarVersion) {
       throw InputError(path.string() + ": format_version is newer than this foothold reads");
     }
     SampleFileInfo info;
     info.protocol = j.at("protocol").dump();
-    info.shards.count = j.at("shard").at("count").get<int>();
-    info.shards.indices = j.at("shard").at("indices").get<std::vector<int>>();
-    info.trials = j.at("trials").get<std::size_t>();
-    info.samples = j.at("samples").get<std::size_t>();
-    info.dropped = j.at("dropped_stances").get<std::size_t>();
-    info.failed_trials = j.at("failed_trials").get<std::vector<std::size_t>>();
+    info.shards.count = jsonIntegerAt<int>(j.at("shard"), "count");
+    info.shards.indices = jsonIntegersAt<int>(j.at("shard"), "indices");
+    info.trials = jsonIntegerAt<std::size_t>(j, "trials");
+    info.samples = jsonIntegerAt<std::size_t>(j, "samples");
+    info.dropped = jsonIntegerAt<std::size_t>(j, "dropped_stances");
+    info.failed_trials = jsonIntegersAt<std::size_t>(j, "failed_trials");
     const ShardSet& s = info.shards;
     if (s.count < 1 || s.indices.empty() || !std::is_sorted(s.indices.begin(), s.indices.end()) ||
         s.indices.front() < 1 || s.indices.back() > s.count ||
@@ -164,6 +165,8 @@ SampleFileInfo readSampleSidecar(const std::filesystem::path& samples) {
     }
     return info;
   } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string() + ": malformed sidecar: " + e.what());
+  } catch (const JsonFieldError& e) {
     throw InputError(path.string() + ": malformed sidecar: " + e.what());
   }
 }

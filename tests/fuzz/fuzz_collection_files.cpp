@@ -6,6 +6,7 @@
 // trial blocks.
 #include <string>
 
+#include "foothold/harness/json_integers.hpp"
 #include "foothold/harness/record_journal.hpp"
 #include "foothold/harness/sample_files.hpp"
 #include "foothold/harness/sample_journal.hpp"
@@ -41,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         constexpr std::size_t kItems = 8;
         const auto records = readRecordJournal<int>(
             journal, R"({"fuzz":1})", kItems, "fuzz run",
-            [](const nlohmann::json& record) { return record.at("v").get<int>(); });
+            [](const nlohmann::json& record) { return jsonIntegerAt<int>(record, "v"); });
         for (const auto& [item, value] : records) {
           if (item >= kItems) __builtin_trap();
           (void)value;

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "foothold/core/error.hpp"
@@ -69,6 +72,27 @@ TEST_F(SampleFiles, WritesTheSidecarAndReadsItBack) {
   EXPECT_EQ(read.trials, 3u);
   EXPECT_EQ(readFile(dir_ / "a.csv").substr(0, kHeader.size() + 1), kHeader + "\n");
   EXPECT_THROW((void)readSampleSidecar(dir_ / "missing.csv"), InputError);
+}
+
+// Found by fuzz_collection_files: a count written as 1e43 or 2.5 was cast to
+// an int unchecked (undefined behaviour); now it is bad input naming the key.
+TEST_F(SampleFiles, RefusesACountThatIsNoWholeNumberOfItsType) {
+  std::vector<std::string> rows;
+  writeSampleFile(dir_ / "a.csv", kHeader, rows, info(1, 2, rows));
+  const fs::path sidecar = sampleSidecarPath(dir_ / "a.csv");
+  const nlohmann::json good = nlohmann::json::parse(readFile(sidecar));
+  for (const auto& [key, value] : std::vector<std::pair<std::string, nlohmann::json>>{
+           {"format_version", 1.1111e43}, {"trials", -3}, {"samples", 2.5}, {"trials", 1e300}}) {
+    nlohmann::json bad = good;
+    bad[key] = value;
+    std::ofstream(sidecar) << bad.dump();
+    try {
+      (void)readSampleSidecar(dir_ / "a.csv");
+      ADD_FAILURE() << key << " = " << value.dump() << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST_F(SampleFiles, MergingAllShardsGivesTheRecordsInTrialOrderAsOneShard) {
