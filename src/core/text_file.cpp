@@ -12,7 +12,8 @@ std::string readTextFile(const std::filesystem::path& path, std::string_view wha
   std::error_code ec;
   std::ifstream in;
   if (!std::filesystem::is_directory(path, ec)) in.open(path, std::ios::binary);
-  if (!in.is_open()) throw InputError("cannot read " + std::string(what) + " '" + path.string() + "'");
+  if (!in.is_open())
+    throw InputError("cannot read " + std::string(what) + " '" + path.string() + "'");
   std::ostringstream content;
   content << in.rdbuf();
   if (in.bad()) throw InputError(std::string(what) + " '" + path.string() + "': read error");

@@ -35,8 +35,8 @@ template <typename Int>
     if (std::in_range<Int>(s)) return static_cast<Int>(s);
   }
   throw JsonFieldError(what + " must be a whole number in [" +
-                   std::to_string(std::numeric_limits<Int>::min()) + ", " +
-                   std::to_string(std::numeric_limits<Int>::max()) + "], got " + value.dump());
+                       std::to_string(std::numeric_limits<Int>::min()) + ", " +
+                       std::to_string(std::numeric_limits<Int>::max()) + "], got " + value.dump());
 }
 
 /// The integer at `key` of the object `object` (nlohmann::json::out_of_range
