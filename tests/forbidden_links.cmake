@@ -9,7 +9,10 @@ foreach(name ${FORBIDDEN})
   endif()
 endforeach()
 if(found)
-  message(FATAL_ERROR "${LINKS}: links ${found}")
+  # NOTICE prints the line as it is; FATAL_ERROR would wrap a long path, and
+  # the self-test looks for the whole line.
+  message(NOTICE "${LINKS}: links ${found}")
+  message(FATAL_ERROR "forbidden links")
 endif()
 list(LENGTH links count)
 message(STATUS "${LINKS}: ${count} targets and libraries, none of ${FORBIDDEN}")
