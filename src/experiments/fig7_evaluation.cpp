@@ -28,6 +28,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+using result_json::numberOrNaN;
 using result_json::numberOrNull;
 
 ConditionSummary summarise(const EvaluationCondition& condition, std::vector<EvaluationRun> runs) {
@@ -124,35 +125,23 @@ nlohmann::json runJson(const EvaluationRun& r) {
           {"error", r.error}};
 }
 
-double numberOf(const nlohmann::json& j, const char* key) {
-  const nlohmann::json& v = j.at(key);
-  return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
-}
-
 EvaluationRun runFromJson(const nlohmann::json& j) {
   EvaluationRun r;
   r.run = jsonIntegerAt<int>(j, "run");
   r.terrain_seed = jsonIntegerAt<std::uint64_t>(j, "terrain_seed");
   r.walk_seed = jsonIntegerAt<std::uint64_t>(j, "walk_seed");
-  r.total_slip = numberOf(j, "total_slip");
-  r.mean_slip = numberOf(j, "mean_slip");
+  r.total_slip = numberOrNaN(j, "total_slip");
+  r.mean_slip = numberOrNaN(j, "mean_slip");
   r.slip_samples = jsonIntegerAt<int>(j, "slip_samples");
   r.fell = j.at("fell").get<bool>();
   r.completed = j.at("completed").get<bool>();
   r.steps_not_achievable = jsonIntegerAt<int>(j, "steps_not_achievable");
-  r.distance = numberOf(j, "distance");
-  r.heading_error = numberOf(j, "heading_error");
-  r.max_orientation_error = numberOf(j, "max_orientation_error");
-  r.wall_time = numberOf(j, "wall_time");
+  r.distance = numberOrNaN(j, "distance");
+  r.heading_error = numberOrNaN(j, "heading_error");
+  r.max_orientation_error = numberOrNaN(j, "max_orientation_error");
+  r.wall_time = numberOrNaN(j, "wall_time");
   r.error = j.at("error").get<std::string>();
   return r;
-}
-
-// The walks an evaluation keeps from its journal (none without one).
-std::map<std::size_t, EvaluationRun> journaledRuns(const EvaluationJournal& journal,
-                                                   const std::string& identity, std::size_t items) {
-  return recordsToResume<EvaluationRun>(journal.path, journal.resume, identity, items, "evaluation",
-                                        "continue it with the same command", runFromJson);
 }
 
 }  // namespace
@@ -266,29 +255,27 @@ EvaluationResult runEvaluation(const std::vector<EvaluationCondition>& condition
       throw InputError("evaluation: condition " + c.name + " has no surface");
     }
   }
-  const std::string identity = journalIdentity(conditions, protocol);
-  const std::map<std::size_t, EvaluationRun> journaled =
-      journaledRuns(journal, identity, conditions.size() * runs);
+  JournalPlan plan;
+  plan.path = journal.path;
+  plan.resume = journal.resume;
+  plan.identity = journalIdentity(conditions, protocol);
+  plan.items = conditions.size() * runs;
+  plan.what = "evaluation";
+  plan.how_to_continue = "continue it with the same command";
+  JournaledRun<EvaluationRun> journaled(plan, runFromJson, runJson);
   std::vector<std::size_t> items;  // condition · runs + run, not yet journaled
   std::size_t total = 0;
   for (std::size_t c = 0; c < conditions.size(); ++c) {
     if (!conditions[c].unavailable.empty()) continue;
     for (std::size_t r = 0; r < runs; ++r) {
       ++total;
-      const auto found = journaled.find(c * runs + r);
-      if (found != journaled.end()) {
+      const auto found = journaled.kept().find(c * runs + r);
+      if (found != journaled.kept().end()) {
         results[c][r] = found->second;
       } else {
         items.push_back(c * runs + r);
       }
     }
-  }
-  std::optional<RecordJournalWriter> writer;
-  if (!journal.path.empty()) {
-    std::map<std::size_t, nlohmann::json> records;
-    for (const auto& [item, run] : journaled)
-      records.emplace(item, runJson(run));
-    writer.emplace(journal.path, identity, records);
   }
   std::mutex mutex;
   std::size_t done = total - items.size();
@@ -329,7 +316,7 @@ EvaluationResult runEvaluation(const std::vector<EvaluationCondition>& condition
     }
     // A walk a stop cut short is not a result: it is not journaled.
     if (stopped()) return;
-    if (writer) writer->append(item, runJson(run));
+    journaled.append(item, run);
     const std::lock_guard lock(mutex);
     results[c][r] = std::move(run);
     ++done;

@@ -80,14 +80,6 @@ GauntletWalk runOneWalk(const GauntletOptions& o, const FamilyScene& scene,
   return w;
 }
 
-// The walks a resumed benchmark keeps: none without a journal, and a journal
-// that exists is refused unless resuming.
-std::map<std::size_t, GauntletWalk> journaledWalks(const GauntletOptions& o, std::size_t items) {
-  return recordsToResume<GauntletWalk>(o.journal, o.resume, gauntlet_journal::identity(o), items,
-                                       "benchmark", "continue it with --resume",
-                                       gauntlet_journal::walkFromJson);
-}
-
 }  // namespace
 
 int gauntletWalks(bool quick) noexcept {
@@ -205,7 +197,16 @@ GauntletResult runGauntlet(const GauntletOptions& o) {
   result.seed = o.seed;
   result.map_source = o.map_source;
   result.runs.resize(nf * np * nw);
-  const std::map<std::size_t, GauntletWalk> journaled = journaledWalks(o, result.runs.size());
+  JournalPlan plan;
+  plan.path = o.journal;
+  plan.resume = o.resume;
+  plan.identity = gauntlet_journal::identity(o);
+  plan.items = result.runs.size();
+  plan.what = "benchmark";
+  plan.how_to_continue = "continue it with --resume";
+  JournaledRun<GauntletWalk> journal(plan, gauntlet_journal::walkFromJson,
+                                     gauntlet_journal::walkJson);
+  const std::map<std::size_t, GauntletWalk>& journaled = journal.kept();
   std::vector<std::size_t> items;
   for (std::size_t k = 0; k < result.runs.size(); ++k) {
     const auto found = journaled.find(k);
@@ -215,20 +216,13 @@ GauntletResult runGauntlet(const GauntletOptions& o) {
       items.push_back(k);
     }
   }
-  std::optional<RecordJournalWriter> journal;
-  if (!o.journal.empty()) {
-    std::map<std::size_t, nlohmann::json> records;
-    for (const auto& [k, w] : journaled)
-      records.emplace(k, gauntlet_journal::walkJson(w));
-    journal.emplace(o.journal, gauntlet_journal::identity(o), records);
-  }
   std::mutex mutex;
   std::size_t done = journaled.size();
   if (o.progress && done > 0) o.progress(done, result.runs.size());
   const std::size_t completed = forEachTrial(items, parallel, [&](std::size_t k) {
     const std::size_t f = k / (np * nw), p = (k / nw) % np, i = k % nw;
     GauntletWalk w = runOneWalk(o, scenes[f * nw + i], o.planners[p], static_cast<int>(i));
-    if (journal) journal->append(k, gauntlet_journal::walkJson(w));
+    journal.append(k, w);
     const std::lock_guard lock(mutex);
     result.runs[k] = std::move(w);
     ++done;

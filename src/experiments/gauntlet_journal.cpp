@@ -1,7 +1,6 @@
 #include "gauntlet_journal.hpp"
 
 #include <cmath>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
@@ -14,15 +13,8 @@ namespace foothold::gauntlet_journal {
 namespace {
 
 using nlohmann::json;
+using result_json::numberOrNaN;
 using result_json::numberOrNull;
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double numberOf(const json& j, const char* key) {
-  const json& v = j.at(key);
-  if (v.is_null()) return kNaN;
-  return v.get<double>();
-}
 
 FallCauseKind fallCauseKind(std::string_view name) {
   if (name == toString(FallCauseKind::kNone)) return FallCauseKind::kNone;
@@ -76,15 +68,15 @@ GauntletWalk walkFromJson(const json& j) {
   w.fall_cause.kind = fallCauseKind(cause.at("kind").get<std::string>());
   w.fall_cause.body_part = cause.at("body_part").get<std::string>();
   w.fall_cause.leg = jsonIntegerAt<int>(cause, "leg");
-  w.fall_cause.time = numberOf(cause, "time");
+  w.fall_cause.time = numberOrNaN(cause, "time");
   w.fall_cause.detail = cause.at("detail").get<std::string>();
-  w.mean_slip = numberOf(j, "mean_slip");
+  w.mean_slip = numberOrNaN(j, "mean_slip");
   w.slip_samples = jsonIntegerAt<int>(j, "slip_samples");
-  w.heading_error = numberOf(j, "heading_error");
-  w.distance = numberOf(j, "distance");
+  w.heading_error = numberOrNaN(j, "heading_error");
+  w.distance = numberOrNaN(j, "distance");
   w.steps_not_achievable = jsonIntegerAt<int>(j, "steps_not_achievable");
-  w.sim_time = numberOf(j, "sim_time");
-  w.wall_time = numberOf(j, "wall_time");
+  w.sim_time = numberOrNaN(j, "sim_time");
+  w.wall_time = numberOrNaN(j, "wall_time");
   return w;
 }
 

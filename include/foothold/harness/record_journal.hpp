@@ -18,7 +18,9 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "foothold/core/error.hpp"
 
@@ -33,16 +35,6 @@ template <typename T>
 [[nodiscard]] std::map<std::size_t, T> readRecordJournal(
     const std::filesystem::path& path, const std::string& identity, std::size_t items,
     const std::string& what, const std::function<T(const nlohmann::json&)>& parse);
-
-/// The records a run keeps when it starts: none when `path` is empty or
-/// holds no journal; when one is there, InputError unless `resume` (the
-/// message names the interrupted `what` and says `how_to_continue`), else
-/// readRecordJournal.
-template <typename T>
-[[nodiscard]] std::map<std::size_t, T> recordsToResume(
-    const std::filesystem::path& path, bool resume, const std::string& identity, std::size_t items,
-    const std::string& what, const std::string& how_to_continue,
-    const std::function<T(const nlohmann::json&)>& parse);
 
 /// Appends records to a journal; append() may be called from several threads.
 class RecordJournalWriter {
@@ -71,6 +63,24 @@ bool journalToResume(const std::filesystem::path& path, bool resume, const std::
                      const std::string& how_to_continue);
 /// InputError: the record of `item` is not one of this run's.
 [[noreturn]] void failCorrupt(const std::filesystem::path& path, std::size_t item);
+
+/// `records` turned into T by `parse`; failCorrupt on one it cannot read.
+template <typename T>
+std::map<std::size_t, T> parseRecords(const std::filesystem::path& path,
+                                      const std::map<std::size_t, nlohmann::json>& records,
+                                      const std::function<T(const nlohmann::json&)>& parse) {
+  std::map<std::size_t, T> parsed;
+  for (const auto& [item, record] : records) {
+    try {
+      parsed.emplace(item, parse(record));
+    } catch (const nlohmann::json::exception&) {
+      failCorrupt(path, item);
+    } catch (const InputError&) {
+      failCorrupt(path, item);
+    }
+  }
+  return parsed;
+}
 }  // namespace record_journal_detail
 
 template <typename T>
@@ -78,27 +88,52 @@ std::map<std::size_t, T> readRecordJournal(const std::filesystem::path& path,
                                            const std::string& identity, std::size_t items,
                                            const std::string& what,
                                            const std::function<T(const nlohmann::json&)>& parse) {
-  std::map<std::size_t, T> records;
-  for (auto& [item, record] : record_journal_detail::readRecords(path, identity, items, what)) {
-    try {
-      records.emplace(item, parse(record));
-    } catch (const nlohmann::json::exception&) {
-      record_journal_detail::failCorrupt(path, item);
-    } catch (const InputError&) {
-      record_journal_detail::failCorrupt(path, item);
-    }
-  }
-  return records;
+  return record_journal_detail::parseRecords(
+      path, record_journal_detail::readRecords(path, identity, items, what), parse);
 }
 
+/// Where a run keeps its journal and how it treats one left behind.
+struct JournalPlan {
+  std::filesystem::path path;   ///< empty: no journal
+  bool resume = false;          ///< continue a journal that is there (else InputError)
+  std::string identity;         ///< the first line: what the items depend on
+  std::size_t items = 0;        ///< item numbers are below this
+  std::string what;             ///< the run in words ("evaluation", "benchmark")
+  std::string how_to_continue;  ///< for the message when a journal is there without `resume`
+};
+
+/// The journal of one run of items, opened when the run starts: the records
+/// it keeps from a journal a stopped run left (refused unless plan.resume,
+/// else read with readRecordJournal's rules), and a writer that starts the
+/// journal afresh with exactly those lines, so that every item the run
+/// finishes follows them. Without a path it keeps and writes nothing.
 template <typename T>
-std::map<std::size_t, T> recordsToResume(const std::filesystem::path& path, bool resume,
-                                         const std::string& identity, std::size_t items,
-                                         const std::string& what,
-                                         const std::string& how_to_continue,
-                                         const std::function<T(const nlohmann::json&)>& parse) {
-  if (!record_journal_detail::journalToResume(path, resume, what, how_to_continue)) return {};
-  return readRecordJournal<T>(path, identity, items, what, parse);
-}
+class JournaledRun {
+ public:
+  JournaledRun(const JournalPlan& plan, const std::function<T(const nlohmann::json&)>& parse,
+               std::function<nlohmann::json(const T&)> record)
+      : record_(std::move(record)) {
+    std::map<std::size_t, nlohmann::json> lines;
+    if (record_journal_detail::journalToResume(plan.path, plan.resume, plan.what,
+                                               plan.how_to_continue)) {
+      lines = record_journal_detail::readRecords(plan.path, plan.identity, plan.items, plan.what);
+      kept_ = record_journal_detail::parseRecords(plan.path, lines, parse);
+    }
+    if (!plan.path.empty()) writer_.emplace(plan.path, plan.identity, lines);
+  }
+
+  /// The items finished before, by item number.
+  [[nodiscard]] const std::map<std::size_t, T>& kept() const noexcept { return kept_; }
+
+  /// Journals one finished item (thread-safe); nothing without a journal.
+  void append(std::size_t item, const T& value) {
+    if (writer_) writer_->append(item, record_(value));
+  }
+
+ private:
+  std::function<nlohmann::json(const T&)> record_;
+  std::map<std::size_t, T> kept_;
+  std::optional<RecordJournalWriter> writer_;
+};
 
 }  // namespace foothold

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -14,6 +15,13 @@ namespace foothold::result_json {
 /// A number, or null when it is NaN or infinite (JSON has neither).
 inline nlohmann::json numberOrNull(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+/// The number at `key` of `j`, NaN when it is null (numberOrNull's inverse);
+/// nlohmann::json::exception when the key is missing or not a number.
+inline double numberOrNaN(const nlohmann::json& j, const char* key) {
+  const nlohmann::json& v = j.at(key);
+  return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
 }
 
 /// {class, body_part, leg, time_s, detail} of a fall (docs/walk.md).
