@@ -15,6 +15,7 @@
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/core/fnv1a.hpp"
 #include "foothold/harness/experiment_seeds.hpp"
 #include "foothold/harness/json_integers.hpp"
 #include "foothold/harness/parallel_trials.hpp"
@@ -78,16 +79,6 @@ nlohmann::json protocolJson(const EvaluationProtocol& p) {
             {"q_max", numberOrNull(p.selector.q_max)}}}};
 }
 
-// FNV-1a: a surface's identity in the journal, stable across runs and builds.
-std::uint64_t fingerprint(std::string_view text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 std::string journalIdentity(const std::vector<EvaluationCondition>& conditions,
                             const EvaluationProtocol& protocol) {
   nlohmann::json list = nlohmann::json::array();
@@ -96,7 +87,7 @@ std::string journalIdentity(const std::vector<EvaluationCondition>& conditions,
                     {"planner", static_cast<int>(c.planner.kind)},
                     {"flat", c.flat_terrain},
                     {"unavailable", c.unavailable},
-                    {"surface", c.planner.surface ? fingerprint(c.planner.surface->toJson()) : 0}});
+                    {"surface", c.planner.surface ? fnv1a64(c.planner.surface->toJson()) : 0}});
   }
   return nlohmann::json{
       {"evaluation_journal", 1},

@@ -97,7 +97,7 @@ Fig7PipelineResult runFig7Pipeline(const Fig7PipelineOptions& options) {
       options.stop, journal);
   line.finish();
   writeEvaluation(result.evaluation, options.out, options.stem);
-  std::filesystem::remove(journal.path);
+  if (!options.keep_journal) std::filesystem::remove(journal.path);
 
   // 4. The bar chart.
   if (options.plots) {

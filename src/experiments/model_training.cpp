@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "foothold/core/error.hpp"
+#include "foothold/core/fnv1a.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/features/terrain_descriptors.hpp"
 #include "foothold/learning/sample_set.hpp"
@@ -49,20 +50,17 @@ std::vector<std::string> defaultModelInputs() {
 }
 
 std::string fileDigest(const std::vector<std::filesystem::path>& files) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  Fnv1a64 hash;
   for (const std::filesystem::path& path : files) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path.string() + ": cannot read");
     char buffer[1 << 16];
     while (in) {
       in.read(buffer, sizeof buffer);
-      for (std::streamsize i = 0; i < in.gcount(); ++i) {
-        hash ^= static_cast<unsigned char>(buffer[i]);
-        hash *= 0x100000001b3ULL;
-      }
+      hash.add(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
     }
   }
-  return fmt::format("fnv1a64:{:016x}", hash);
+  return fmt::format("fnv1a64:{:016x}", hash.value());
 }
 
 SampleSet poolTrainingSamples(const std::vector<std::filesystem::path>& files,

@@ -13,8 +13,11 @@
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/harness/progress_line.hpp"
+#include "foothold/harness/record_journal.hpp"
 #include "foothold/harness/sample_files.hpp"
+#include "foothold/harness/sample_journal.hpp"
 #include "reproduction_run.hpp"
+#include "rocky_journal.hpp"
 
 namespace foothold {
 namespace {
@@ -75,6 +78,7 @@ Fig7PipelineOptions collectAndEvaluate(ReproductionRun& run, const Plotter& plot
   fig7.jobs = options.jobs;
   fig7.progress = options.progress;
   fig7.stop = options.stop;
+  fig7.keep_journal = true;
   fig7.plots = plot.tool();
   const auto t = Clock::now();
   run.truth = runFig7Pipeline(fig7);
@@ -134,24 +138,57 @@ void drawSurfaceFigures(ReproductionRun& run, const Plotter& plot) {
   }
 }
 
+// The rocky scenario of a stopped reproduction, from OUT/rocky/rocky.journal
+// when `resume` and both runs are there (their files were written before the
+// journal); otherwise both walks, then the files, then the journal.
+RockyScenarioResult rockyScenario(const ReproductionRun& run, const RockyScenarioParams& params) {
+  const LearnedSurface& best = *run.best();
+  const std::filesystem::path dir = run.options.out / "rocky";
+  JournalPlan plan;
+  plan.path = dir / "rocky.journal";
+  plan.resume = run.options.resume;
+  plan.identity = rocky_journal::identity(params, best.variant.name, *best.surface);
+  plan.items = 2;
+  plan.what = "rocky scenario";
+  plan.how_to_continue = "continue it with --resume";
+  createDirectories(dir);
+  std::error_code ec;
+  if (!std::filesystem::exists(dir / "rocky.json", ec)) std::filesystem::remove(plan.path, ec);
+  JournaledRun<RockyRun> journal(plan, rocky_journal::runFromJson, rocky_journal::runJson);
+  RockyScenarioResult result;
+  if (journal.kept().size() == 2) {
+    result = prepareRockyScenario(params, best.surface, best.variant.name);
+    for (auto [item, into] : {std::pair{0, &result.nominal}, std::pair{1, &result.learned}}) {
+      const RockyRun& kept = journal.kept().at(static_cast<std::size_t>(item));
+      into->result = kept.result;
+      into->highest_foothold = kept.highest_foothold;
+    }
+    say(run.options.log, fmt::format("rocky: both runs kept from {}", plan.path.string()));
+    return result;
+  }
+  result = runRockyScenario(params, best.surface, best.variant.name, run.options.jobs);
+  writeRockyScenario(result, dir);
+  journal.append(0, result.nominal);
+  journal.append(1, result.learned);
+  return result;
+}
+
 // Figs. 8–10: the rocky scenario with the best surface, drawn and rendered.
 void runRockyStage(ReproductionRun& run, const Plotter& plot) {
   const ReproduceOptions& options = run.options;
   const std::filesystem::path& out = options.out;
-  const LearnedSurface& best = *run.best();
-  say(options.log,
-      fmt::format("== the rocky scenario (Figs. 8-10), learned surface {} ==", best.variant.name));
+  say(options.log, fmt::format("== the rocky scenario (Figs. 8-10), learned surface {} ==",
+                               run.best()->variant.name));
   auto t = Clock::now();
   try {
     RockyScenarioParams rocky_params = run.plan().rocky;
     rocky_params.record_scene = rocky_params.record_scene || bool(options.render_walk);
     rocky_params.stop = options.stop;
-    run.rocky = runRockyScenario(rocky_params, best.surface, best.variant.name, options.jobs);
+    run.rocky = rockyScenario(run, rocky_params);
   } catch (const SimulationError& e) {
     run.rocky_error = e.what();
     run.problems.push_back(fmt::format("rocky scenario: the simulation diverged: {}", e.what()));
   }
-  if (run.rocky) writeRockyScenario(*run.rocky, out / "rocky");
   run.stages.rocky = secondsSince(t);
   if (!run.rocky) return;
   if (plot.tool()) {
@@ -204,12 +241,11 @@ void runGauntletStage(ReproductionRun& run, const Plotter& plot) {
   const std::filesystem::path dir = options.out / "gauntlet";
   createDirectories(dir);
   g.journal = dir / "gauntlet.journal";
-  g.resume = true;
+  g.resume = options.resume;
   g.journal_context = "reproduce; learned=" + (run.best() ? run.best()->variant.name : "none");
   run.gauntlet = runGauntlet(g);
   line.finish();
   writeGauntlet(*run.gauntlet, dir);
-  std::filesystem::remove(g.journal);
   run.stages.gauntlet = secondsSince(t);
   const auto tf = Clock::now();
   addProblems(run, writeGauntletReport(*run.gauntlet, dir, plot.tool()));
@@ -237,8 +273,40 @@ ReproductionPlan reproductionPlan(bool quick, std::uint64_t seed) {
   plan.gauntlet_walks = gauntletWalks(quick);
   return plan;
 }
+
+namespace {
+
+// Without --resume, a stopped run's journal is refused before any work, so
+// that its walks are neither silently continued nor silently thrown away.
+void refuseAStoppedRun(const ReproduceOptions& options) {
+  if (options.resume) return;
+  std::vector<std::string> left;
+  for (const std::filesystem::path& journal : reproductionJournals(options.out)) {
+    std::error_code ec;
+    if (std::filesystem::exists(journal, ec)) left.push_back(journal.string());
+  }
+  if (left.empty()) return;
+  throw InputError(fmt::format(
+      "{} holds a stopped reproduction (journal{} {}); continue it with --resume and the same "
+      "options, or delete {} to start afresh",
+      options.out.string(), left.size() == 1 ? "" : "s", fmt::join(left, ", "),
+      left.size() == 1 ? "it" : "them"));
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> reproductionJournals(const std::filesystem::path& out) {
+  return {sampleJournalPath(out / "samples-random.csv"),
+          sampleJournalPath(out / "samples-primitives.csv"),
+          out / "fig7.journal",
+          out / "fig7-sensor.journal",
+          out / "rocky" / "rocky.journal",
+          out / "gauntlet" / "gauntlet.journal"};
+}
+
 ReproduceResult reproducePaper(const ReproduceOptions& options) {
   const auto start = Clock::now();
+  refuseAStoppedRun(options);
   createDirectories(options.out);
   ReproductionRun run(options);
   const Plotter plot(options, run);
@@ -258,6 +326,11 @@ ReproduceResult reproducePaper(const ReproduceOptions& options) {
   result.wall_time = run.wall_time;
   result.report = experiments_detail::writeReproductionReport(run, result.findings);
   result.problems = run.problems;
+  // Done: nothing is left to resume.
+  for (const std::filesystem::path& journal : reproductionJournals(options.out)) {
+    std::error_code ec;
+    std::filesystem::remove(journal, ec);
+  }
   say(options.log, fmt::format("report: {}", result.report.string()));
   return result;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <utility>
 
 #include "foothold/core/angles.hpp"
 #include "foothold/core/atomic_file.hpp"
@@ -70,9 +71,9 @@ ScenarioSurface learnScenarioSurface(const std::filesystem::path& dir, std::uint
   return {learned.surface, variant.name};
 }
 
-RockyScenarioResult runRockyScenario(const RockyScenarioParams& params,
-                                     std::shared_ptr<const DecisionSurface> surface,
-                                     const std::string& surface_name, int jobs) {
+RockyScenarioResult prepareRockyScenario(const RockyScenarioParams& params,
+                                         std::shared_ptr<const DecisionSurface> surface,
+                                         const std::string& surface_name) {
   if (!surface) throw InputError("scenario rocky: no decision surface for the learned run");
   params.selector.validate();
   RockyScenarioResult result;
@@ -95,7 +96,13 @@ RockyScenarioResult runRockyScenario(const RockyScenarioParams& params,
   result.learned.setup.planner.kind = PlannerSpec::Kind::kLearned;
   result.learned.setup.planner.surface = std::move(surface);
   result.learned.setup.planner.selector = params.selector;
+  return result;
+}
 
+RockyScenarioResult runRockyScenario(const RockyScenarioParams& params,
+                                     std::shared_ptr<const DecisionSurface> surface,
+                                     const std::string& surface_name, int jobs) {
+  RockyScenarioResult result = prepareRockyScenario(params, std::move(surface), surface_name);
   RockyRun* runs[] = {&result.nominal, &result.learned};
   const std::size_t items[] = {0, 1};
   ParallelOptions parallel;

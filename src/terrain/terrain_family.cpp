@@ -7,6 +7,7 @@
 
 #include "family_scenes.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/core/fnv1a.hpp"
 #include "foothold/terrain/rocky_terrain.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 
@@ -27,21 +28,11 @@ std::uint64_t splitmix64(std::uint64_t x) noexcept {
   return x ^ (x >> 31);
 }
 
-// FNV-1a of the family's name: a per-family constant that stays the same
-// when the enumeration is reordered or extended.
-std::uint64_t nameHash(std::string_view name) noexcept {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (char c : name) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
-
 // The seed of a scene's generator: the same seed gives unrelated streams in
-// different families.
+// different families (FNV-1a of the name stays the same when the enumeration
+// is reordered or extended).
 std::uint64_t sceneSeed(TerrainFamily family, std::uint64_t seed) noexcept {
-  return splitmix64(splitmix64(seed) ^ nameHash(toString(family)));
+  return splitmix64(splitmix64(seed) ^ fnv1a64(toString(family)));
 }
 
 FamilyScene rockyScene(std::uint64_t seed) {

@@ -5,6 +5,8 @@
 // silently ignore.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,19 @@ TEST_F(ExitCodeContract, EveryBadValueIsExitTwoWithTheToolsErrorLine) {
     EXPECT_EQ(run.output.rfind("foothold: error: ", 0), 0u) << c.arguments << "\n" << run.output;
     EXPECT_NE(run.output.find(c.names), std::string::npos) << c.arguments << "\n" << run.output;
   }
+}
+
+// A stopped reproduction's journal in OUT, without --resume: refused before
+// any work, with the way to continue.
+TEST_F(ExitCodeContract, AStoppedReproductionIsNotContinuedWithoutResume) {
+  std::filesystem::create_directories(dir_ / "out" / "gauntlet");
+  std::ofstream(dir_ / "out" / "gauntlet" / "gauntlet.journal") << "{}\n";
+  const auto run = runCli("reproduce --quick --out " + (dir_ / "out").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_EQ(run.output.rfind("foothold: error: ", 0), 0u) << run.output;
+  EXPECT_NE(run.output.find("gauntlet.journal"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--resume"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "samples-random.csv"));
 }
 
 }  // namespace

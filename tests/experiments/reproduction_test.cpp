@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+#include <streambuf>
+#include <string>
 
 #include "support/collection_test_support.hpp"
 
@@ -34,11 +39,9 @@ TEST(ReproductionPlan, QuickIsSmallerThanFull) {
   EXPECT_EQ(quick.gauntlet_walks, 3);
 }
 
-TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
-  ReproduceOptions options;
-  options.out = dir_ / "out";
-  ReproductionPlan& plan = options.plan;
-  plan = reproductionPlan(true, 2);
+// The tiny plan of these tests: every stage, a few seconds in all.
+ReproductionPlan tinyPlan() {
+  ReproductionPlan plan = reproductionPlan(true, 2);
   plan.random = smallRandomProtocol(1, 2);
   plan.primitives = smallPrimitiveProtocol(PrimitiveKind::kHill, 0.03, 0.0, 2);
   plan.primitives.primitives.heights = {0.0, 0.03};
@@ -51,8 +54,20 @@ TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
   plan.sensor_evaluation = false;
   plan.gauntlet_walks = 1;
   plan.gauntlet_families = {TerrainFamily::kBlocks};
-  options.plot_script = dir_ / "no-plots";  // the numbers without figures
+  return plan;
+}
+
+ReproduceOptions tinyOptions(const fs::path& out) {
+  ReproduceOptions options;
+  options.out = out;
+  options.plan = tinyPlan();
+  options.plot_script = out.parent_path() / "no-plots";  // the numbers without figures
   options.jobs = 2;
+  return options;
+}
+
+TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
+  const ReproduceOptions options = tinyOptions(dir_ / "out");
 
   const ReproduceResult r = reproducePaper(options);
   EXPECT_EQ(r.report, options.out / "report.md");
@@ -97,6 +112,109 @@ TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
   EXPECT_EQ(j.at("gauntlet"), "gauntlet/gauntlet.json");
   EXPECT_NE(md.find("not drawn"), std::string::npos);  // figures missing, said so
   EXPECT_EQ(j.at("plan"), "quick");
+  for (const fs::path& journal : reproductionJournals(options.out))
+    EXPECT_FALSE(fs::exists(journal)) << journal << " left after a finished run";
+}
+
+// A log that raises `stop` as the stage whose heading holds `marker` begins,
+// as a signal arriving there would, and keeps what was logged.
+class StopAtStage : public std::streambuf {
+ public:
+  StopAtStage(std::atomic<bool>& stop, std::string marker)
+      : stop_(stop), marker_(std::move(marker)) {}
+  std::string logged;
+
+ protected:
+  int overflow(int c) override {
+    if (c == traits_type::eof()) return 0;
+    line_ += static_cast<char>(c);
+    if (c == '\n') {
+      if (!marker_.empty() && line_.find(marker_) != std::string::npos) stop_ = true;
+      logged += line_;
+      line_.clear();
+    }
+    return c;
+  }
+
+ private:
+  std::atomic<bool>& stop_;
+  std::string marker_;
+  std::string line_;
+};
+
+// A result file with its wall times taken out (they differ between any two runs).
+nlohmann::json withoutWallTimes(nlohmann::json j) {
+  if (j.is_object()) {
+    for (const char* key : {"wall_time", "wall_time_s", "stage_wall_time_s"})
+      j.erase(key);
+    for (auto& [key, value] : j.items())
+      value = withoutWallTimes(value);
+  } else if (j.is_array()) {
+    for (auto& value : j)
+      value = withoutWallTimes(value);
+  }
+  return j;
+}
+
+nlohmann::json resultFile(const fs::path& path) {
+  return withoutWallTimes(nlohmann::json::parse(readFile(path)));
+}
+
+// Runs the tiny reproduction into `out`, stopping it as `stage_marker`'s stage
+// begins (empty: never); returns the error of a stopped run ("" when it ran through).
+std::string reproduceUntil(const fs::path& out, const std::string& stage_marker, bool resume,
+                           std::string* log = nullptr) {
+  std::atomic<bool> stop{false};
+  StopAtStage buffer(stop, stage_marker);
+  std::ostream stream(&buffer);
+  ReproduceOptions options = tinyOptions(out);
+  options.log = &stream;
+  options.stop = &stop;
+  options.resume = resume;
+  std::string error;
+  try {
+    (void)reproducePaper(options);
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  if (log != nullptr) *log = buffer.logged;
+  return error;
+}
+
+TEST_F(Reproduction, AStoppedRunResumesStageByStageToTheResultOfOneThatRanThrough) {
+  const fs::path through = dir_ / "through", stopped = dir_ / "stopped";
+  ASSERT_EQ(reproduceUntil(through, "", false), "");
+
+  // Stopped as the rocky scenario begins: the collections and Fig. 7 are done.
+  EXPECT_NE(reproduceUntil(stopped, "== the rocky scenario", false).find("interrupted"),
+            std::string::npos);
+  EXPECT_TRUE(fs::exists(stopped / "fig7.journal"));
+  EXPECT_FALSE(fs::exists(stopped / "report.md"));
+  // Without --resume the stopped run is refused, naming its journal.
+  const std::string refused = reproduceUntil(stopped, "", false);
+  EXPECT_NE(refused.find("--resume"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("fig7.journal"), std::string::npos) << refused;
+
+  // Resumed, and stopped again as the benchmark begins: the rocky scenario is done.
+  std::string log;
+  EXPECT_NE(reproduceUntil(stopped, "== the terrain-family benchmark", true, &log).find("stopped"),
+            std::string::npos)
+      << log;
+  EXPECT_TRUE(fs::exists(stopped / "rocky" / "rocky.journal"));
+  EXPECT_EQ(log.find("rocky: both runs kept"), std::string::npos) << log;
+
+  // Resumed to the end: the rocky runs come from their journal, not walked again.
+  ASSERT_EQ(reproduceUntil(stopped, "", true, &log), "");
+  EXPECT_NE(log.find("rocky: both runs kept"), std::string::npos) << log;
+  for (const char* file :
+       {"fig7.json", "rocky/rocky.json", "gauntlet/gauntlet.json", "report.json"}) {
+    EXPECT_EQ(resultFile(stopped / file), resultFile(through / file)) << file;
+  }
+  EXPECT_EQ(readFile(stopped / "fig7.csv"), readFile(through / "fig7.csv"));
+  EXPECT_EQ(readFile(stopped / "rocky" / "learned" / "stances.csv"),
+            readFile(through / "rocky" / "learned" / "stances.csv"));
+  for (const fs::path& journal : reproductionJournals(stopped))
+    EXPECT_FALSE(fs::exists(journal)) << journal;
 }
 
 }  // namespace

@@ -39,6 +39,10 @@ struct Fig7PipelineOptions {
   /// samples' OUT.journal, OUT/<stem>.journal) are kept, and running the
   /// pipeline again with the same `out` resumes them.
   const std::atomic<bool>* stop = nullptr;
+  /// Leave OUT/<stem>.journal after the results are written (it is removed
+  /// by default): a caller running several stages keeps every stage's walks
+  /// until the whole run is done, then removes the journal itself.
+  bool keep_journal = false;
   std::optional<PlotTool> plots;  ///< unset = no figure
 };
 

@@ -65,9 +65,17 @@ struct ReproduceOptions {
   int jobs = 0;  ///< worker threads; 0 = one per core
   /// The figure script; unset = findPlotTool's search.
   std::optional<std::filesystem::path> plot_script;
-  std::ostream* log = nullptr;              ///< one line per stage (stdout), or nullptr
-  std::ostream* progress = nullptr;         ///< progress lines (a terminal), or nullptr
-  const std::atomic<bool>* stop = nullptr;  ///< interrupts a collection (resumable)
+  std::ostream* log = nullptr;       ///< one line per stage (stdout), or nullptr
+  std::ostream* progress = nullptr;  ///< progress lines (a terminal), or nullptr
+  /// Interrupts the run at its next walk; what was finished is kept in the
+  /// stages' journals for `resume`.
+  const std::atomic<bool>* stop = nullptr;
+  /// Continue a stopped reproduction in `out` stage by stage: finished
+  /// collections, Fig. 7 walks, the rocky scenario and benchmark walks are
+  /// read from their journals, the rest runs. Without it, a journal that a
+  /// stopped run left in `out` is an InputError (complete sample files of the
+  /// same protocol are reused either way).
+  bool resume = false;
   /// Draws a recorded walk directory into a PNG (the viewer's off-screen
   /// renderer, which lives above this module and is passed in by the CLI).
   /// When set, the rocky walks are recorded and each is rendered into
@@ -85,9 +93,16 @@ struct ReproduceResult {
   double wall_time = 0.0;             ///< [s]
 };
 
-/// Runs everything (see the header comment). InputError on bad options or
-/// when interrupted (the collections resume on the next run with the same
-/// directory); SimulationError only if a scenario walk diverges.
+/// Runs everything (see the header comment). InputError on bad options,
+/// when interrupted (ReproduceOptions::resume continues it), or on a stopped
+/// run's journal without `resume`; SimulationError only if a scenario walk
+/// diverges. The journals are removed once the report is written.
 [[nodiscard]] ReproduceResult reproducePaper(const ReproduceOptions& options);
+
+/// The journals a reproduction into `out` keeps while it runs, in stage
+/// order: both collections, both Fig. 7 evaluations, the rocky scenario and
+/// the benchmark (whether or not they exist).
+[[nodiscard]] std::vector<std::filesystem::path> reproductionJournals(
+    const std::filesystem::path& out);
 
 }  // namespace foothold

@@ -61,8 +61,6 @@ struct RockyScenarioResult {
   std::string surface_name;  ///< label of the learned surface (e.g. its file name)
 };
 
-/// Runs both walks (in parallel when jobs != 1). InputError for a bad path or
-/// a missing surface; SimulationError when a simulation diverges.
 /// A learned surface and its label.
 struct ScenarioSurface {
   std::shared_ptr<const DecisionSurface> surface;
@@ -80,6 +78,15 @@ struct ScenarioSurface {
                                                    std::ostream* progress,
                                                    const std::atomic<bool>* stop);
 
+/// The scenario before its walks: the parameters, the rocky map and both
+/// runs' setups, with empty results. InputError for a bad path or a missing
+/// surface.
+[[nodiscard]] RockyScenarioResult prepareRockyScenario(
+    const RockyScenarioParams& params, std::shared_ptr<const DecisionSurface> surface,
+    const std::string& surface_name);
+
+/// Runs both walks (in parallel when jobs != 1). InputError for a bad path or
+/// a missing surface; SimulationError when a simulation diverges.
 [[nodiscard]] RockyScenarioResult runRockyScenario(const RockyScenarioParams& params,
                                                    std::shared_ptr<const DecisionSurface> surface,
                                                    const std::string& surface_name, int jobs = 0);
