@@ -106,7 +106,7 @@ void evaluateOnSensorMap(ReproductionRun& run, Fig7PipelineOptions s) {
 void drawSurfaceFigures(ReproductionRun& run, const Plotter& plot) {
   const ReproductionPlan& plan = run.plan();
   const std::filesystem::path& out = run.options.out;
-  say(run.options.log, "== Figs. 4, 5 and 6 ==");
+  say(run.options.log, "== Figs. 4, 5 and 6, and the learning curves ==");
   for (const auto& [data, suffix] : {std::pair{"primitives", ""}, std::pair{"random", "-random"}}) {
     const std::string surface = (out / "surfaces" / fmt::format("{}-K1K2.json", data)).string();
     std::error_code ec;
@@ -128,6 +128,10 @@ void drawSurfaceFigures(ReproductionRun& run, const Plotter& plot) {
     run.ambiguity =
         experiments_detail::measureAmbiguity(primitive_samples, *run.truth.surfaces[2].surface);
   }
+  run.learning_curves =
+      experiments_detail::learningCurves(plan, run.truth, out / "learning-curve.csv");
+  plot({"learning-curve", "--csv", (out / "learning-curve.csv").string(), "--out",
+        (out / "learning-curve.png").string()});
   const LearnedSurface* best = run.best();
   if (best == nullptr) return;
   run.window = experiments_detail::windowFigure(plan, *best, out / "fig6-scores.csv");

@@ -3,6 +3,8 @@
 #include <map>
 #include <optional>
 
+#include "foothold/core/atomic_file.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/features/terrain_coefficients.hpp"
 #include "foothold/harness/experiment_seeds.hpp"
 #include "foothold/selection/score_table.hpp"
@@ -87,6 +89,47 @@ WindowFigure windowFigure(const ReproductionPlan& plan, const LearnedSurface& be
   writeScoreTable(csv, terrain.geometry(), workspace, figure.choice);
   figure.written = true;
   return figure;
+}
+
+std::vector<SurfaceLearningCurve> learningCurves(const ReproductionPlan& plan,
+                                                 const Fig7PipelineResult& truth,
+                                                 const std::filesystem::path& csv) {
+  const std::vector<CoefficientId> all_inputs{CoefficientId::kK1, CoefficientId::kK2,
+                                              CoefficientId::kK3};
+  std::map<CollectionStrategy, SampleSet> data;
+  data.emplace(CollectionStrategy::kRandom, loadSampleSet(truth.samples_random, all_inputs));
+  data.emplace(CollectionStrategy::kPrimitives,
+               loadSampleSet(truth.samples_primitives, all_inputs));
+  const CrossValidationOptions cv;  // as learnSurface validates
+  std::vector<SurfaceLearningCurve> curves;
+  for (const LearnedSurface& s : truth.surfaces) {
+    if (!s.surface) continue;
+    const SampleSet& samples = data.at(s.variant.data);
+    const std::size_t trials = countGroups(samples, cv.group_by);
+    curves.push_back({s.variant.name, std::string(toString(s.variant.data)),
+                      learningCurve(samples, s.variant.inputs, plan.learning.bins,
+                                    plan.learning.fit, cv, learningCurveSizes(trials, cv.folds))});
+  }
+  // The CSV reader has no quoting: an error's commas and line breaks become
+  // semicolons and spaces.
+  const auto field = [](std::string text) {
+    std::replace(text.begin(), text.end(), ',', ';');
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    return text;
+  };
+  writeFileAtomically(csv, [&](std::ostream& out) {
+    out << "surface,data,trials,samples,rmse,r2,spearman,error\n";
+    for (const SurfaceLearningCurve& curve : curves) {
+      for (const LearningCurvePoint& p : curve.points) {
+        const bool ok = p.error.empty();
+        out << curve.surface << ',' << curve.data << ',' << p.groups << ',' << p.samples << ','
+            << (ok ? formatNumber(p.quality.rmse) : "") << ','
+            << (ok ? formatNumber(p.quality.r2) : "") << ','
+            << (ok ? formatNumber(p.quality.spearman) : "") << ',' << field(p.error) << '\n';
+      }
+    }
+  });
+  return curves;
 }
 
 std::optional<std::size_t> bestSurface(const std::vector<LearnedSurface>& surfaces,

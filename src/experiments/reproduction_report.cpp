@@ -161,6 +161,7 @@ nlohmann::json reportJson(const ReproductionRun& run, const std::vector<Finding>
   j["best_surface"] =
       best != nullptr ? nlohmann::json(best->variant.name) : nlohmann::json(nullptr);
   j["fig7"] = "fig7.json";
+  if (!run.learning_curves.empty()) j["learning_curve"] = "learning-curve.csv";
   if (sensor) j["fig7_sensor"] = "fig7-sensor.json";
   if (rocky) j["rocky"] = "rocky/rocky.json";
   if (gauntlet) j["gauntlet"] = "gauntlet/gauntlet.json";
@@ -216,6 +217,25 @@ void markdownFindings(std::ostream& md, const ReproductionRun& run,
     md << fmt::format("- ({}) {}.\n", numbers, rule);
 }
 
+// Held-out r² against the number of training trials, one row per surface.
+void markdownLearningCurves(std::ostream& md, const ReproductionRun& run) {
+  if (run.learning_curves.empty()) return;
+  md << "\n**Learning curves.** The same validation on random draws of fewer trials "
+        "(`learning-curve.csv`): a curve still rising at the full data asks for more trials, a "
+        "flat one for inputs that explain more of the slip.\n\n"
+     << "| surface | held-out r² by training trials |\n|---|---|\n";
+  for (const SurfaceLearningCurve& curve : run.learning_curves) {
+    std::string cells;
+    for (const LearningCurvePoint& p : curve.points) {
+      if (!cells.empty()) cells += ", ";
+      cells += p.error.empty() ? fmt::format("{}: {:.3f}", p.groups, p.quality.r2)
+                               : fmt::format("{}: not validated", p.groups);
+    }
+    md << fmt::format("| {} | {} |\n", curve.surface, cells.empty() ? "too few trials" : cells);
+  }
+  md << "\n" << image(run.options.out, "learning-curve.png", "learning curves") << "\n";
+}
+
 void markdownLearning(std::ostream& md, const ReproductionRun& run,
                       const std::vector<CollectionFile>& collections) {
   const ReproductionPlan& plan = run.plan();
@@ -261,6 +281,7 @@ void markdownLearning(std::ostream& md, const ReproductionRun& run,
                         markdownEscape(s.error));
     }
   }
+  markdownLearningCurves(md, run);
   md << "\n"
      << image(out, "fig4.png", "Fig. 4, primitive data") << "\n"
      << image(out, "fig5.png", "Fig. 5, primitive data") << "\n"

@@ -15,6 +15,7 @@
 
 #include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/experiments/reproduction.hpp"
+#include "foothold/learning/learning_curve.hpp"
 #include "foothold/learning/sample_set.hpp"
 #include "foothold/selection/surface_planner.hpp"
 
@@ -44,6 +45,13 @@ struct WindowFigure {
   bool written = false;
 };
 
+/// One surface's learning curve: held-out quality against training trials.
+struct SurfaceLearningCurve {
+  std::string surface;  ///< the variant's name
+  std::string data;     ///< its data source ("random", "primitives")
+  std::vector<LearningCurvePoint> points;
+};
+
 /// Everything the findings and the report read.
 struct ReproductionRun {
   const ReproduceOptions& options;
@@ -52,6 +60,7 @@ struct ReproductionRun {
   std::optional<Ambiguity> ambiguity;        ///< of the primitives-K1K2 surface's bins
   std::optional<std::size_t> best_index;     ///< into truth.surfaces
   WindowFigure window;
+  std::vector<SurfaceLearningCurve> learning_curves;  ///< of every fitted surface
   std::optional<RockyScenarioResult> rocky;
   std::string rocky_error;  ///< the divergence, when the rocky scenario has no result
   std::optional<GauntletResult> gauntlet;
@@ -76,6 +85,14 @@ struct ReproductionRun {
 /// straight walk with `best`, and writes its score table to `csv`.
 [[nodiscard]] WindowFigure windowFigure(const ReproductionPlan& plan, const LearnedSurface& best,
                                         const std::filesystem::path& csv);
+
+/// The learning curve of every surface of `truth` that could be fitted: the
+/// surface's own learning (`plan.learning`) cross-validated as learnSurface
+/// validates it, on draws of learningCurveSizes trials of its data; written
+/// to `csv` (surface, data, trials, samples, rmse, r2, spearman, error).
+[[nodiscard]] std::vector<SurfaceLearningCurve> learningCurves(const ReproductionPlan& plan,
+                                                               const Fig7PipelineResult& truth,
+                                                               const std::filesystem::path& csv);
 
 /// The index of the best surface of `result` (see ReproductionRun::best).
 [[nodiscard]] std::optional<std::size_t> bestSurface(const std::vector<LearnedSurface>& surfaces,

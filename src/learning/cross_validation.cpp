@@ -110,6 +110,38 @@ FoldAssignment assignFolds(const SampleSet& samples, const CrossValidationOption
   return out;
 }
 
+std::size_t countGroups(const SampleSet& samples, const std::string& group_by) {
+  return group_by.empty() ? samples.size() : groupsOf(samples, group_by).second.size();
+}
+
+SampleSet drawGroups(const SampleSet& samples, const std::string& group_by, std::size_t groups,
+                     std::uint64_t seed) {
+  const auto [group, keys] = groupsOf(samples, group_by);
+  const std::size_t available = group_by.empty() ? samples.size() : keys.size();
+  if (groups > available) {
+    throw InputError("cannot draw " + std::to_string(groups) + " groups of '" + group_by +
+                     "' from samples that have " + std::to_string(available));
+  }
+  std::vector<std::size_t> order(available);
+  for (std::size_t g = 0; g < available; ++g)
+    order[g] = g;
+  shuffle(order, seed);
+  std::vector<bool> drawn(available, false);
+  for (std::size_t position = 0; position < groups; ++position)
+    drawn[order[position]] = true;
+  SampleSet out;
+  out.label_names = samples.label_names;
+  const std::size_t width = samples.label_names.size();
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    if (!drawn[group[s]]) continue;
+    out.samples.push_back(samples.samples[s]);
+    out.labels.insert(out.labels.end(),
+                      samples.labels.begin() + static_cast<std::ptrdiff_t>(s * width),
+                      samples.labels.begin() + static_cast<std::ptrdiff_t>((s + 1) * width));
+  }
+  return out;
+}
+
 CrossValidation crossValidate(const SampleSet& samples, const std::vector<CoefficientId>& inputs,
                               const DiscretiserParams& bins, const FitOptions& fit,
                               const CrossValidationOptions& options) {

@@ -110,6 +110,11 @@ TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
             std::string::npos);
   EXPECT_NE(md.find("| blocks | learned | 1 |"), std::string::npos) << md;
   EXPECT_EQ(j.at("gauntlet"), "gauntlet/gauntlet.json");
+  // One trial of random data cannot be cross-validated at any size: said so.
+  EXPECT_EQ(j.at("learning_curve"), "learning-curve.csv");
+  EXPECT_EQ(readFile(options.out / "learning-curve.csv").substr(0, 52),
+            "surface,data,trials,samples,rmse,r2,spearman,error\n");
+  EXPECT_NE(md.find("| random-K1K2 | too few trials |"), std::string::npos) << md;
   EXPECT_NE(md.find("not drawn"), std::string::npos);  // figures missing, said so
   EXPECT_EQ(j.at("plan"), "quick");
   for (const fs::path& journal : reproductionJournals(options.out))

@@ -68,6 +68,20 @@ struct FoldAssignment {
 [[nodiscard]] FoldAssignment assignFolds(const SampleSet& samples,
                                          const CrossValidationOptions& options);
 
+/// The number of groups of `samples`: distinct values of the column
+/// `group_by`, or samples when it is empty. InputError when the column is missing.
+[[nodiscard]] std::size_t countGroups(const SampleSet& samples, const std::string& group_by);
+
+/// The samples of `groups` of the groups of `samples` (the distinct values of
+/// the column `group_by`; empty: every sample is a group), drawn without
+/// replacement: the sorted keys shuffled as assignFolds shuffles them with
+/// `seed`, and the first `groups` of that order taken, so that a larger
+/// draw with the same seed holds every smaller one. The rows keep their
+/// order and their descriptive fields. InputError when the column is
+/// missing or `groups` exceeds the distinct groups.
+[[nodiscard]] SampleSet drawGroups(const SampleSet& samples, const std::string& group_by,
+                                   std::size_t groups, std::uint64_t seed);
+
 /// What happened in one fold.
 struct FoldOutcome {
   std::size_t training_samples = 0;
