@@ -11,6 +11,7 @@
 
 #include "foothold/core/directories.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/core/fnv1a.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/harness/progress_line.hpp"
 #include "foothold/harness/record_journal.hpp"
@@ -235,6 +236,22 @@ void runGauntletStage(ReproductionRun& run, const Plotter& plot) {
     learned.selector = plan.evaluation.selector;
     g.planners.push_back({"learned", learned});
   }
+  // The library's own learned scorer, `--planner learned` (the shipped
+  // descriptor model), beside the paper's surface; missing, it is a problem
+  // of the report, not of the run.
+  std::uint64_t model_digest = 0;
+  run.shipped_model_path = defaultLearnedModelPath();
+  try {
+    PlannerSpec model = parsePlannerSpec("learned");
+    if (model.model) {
+      model_digest = fnv1a64(model.model->toJson());
+      run.shipped_model = model.model;
+      g.planners.push_back({"learned-model", std::move(model)});
+    }
+  } catch (const InputError& e) {
+    run.problems.push_back(
+        fmt::format("benchmark: no learned-model planner: {}", std::string(e.what())));
+  }
   ProgressLine line(options.progress, "gauntlet");
   g.progress = [&line](std::size_t done, std::size_t total) {
     line.update(done, total, 0, "walks");
@@ -246,7 +263,8 @@ void runGauntletStage(ReproductionRun& run, const Plotter& plot) {
   createDirectories(dir);
   g.journal = dir / "gauntlet.journal";
   g.resume = options.resume;
-  g.journal_context = "reproduce; learned=" + (run.best() ? run.best()->variant.name : "none");
+  g.journal_context = fmt::format("reproduce; learned={}; learned-model={:016x}",
+                                  run.best() ? run.best()->variant.name : "none", model_digest);
   run.gauntlet = runGauntlet(g);
   line.finish();
   writeGauntlet(*run.gauntlet, dir);

@@ -162,6 +162,19 @@ nlohmann::json reportJson(const ReproductionRun& run, const std::vector<Finding>
       best != nullptr ? nlohmann::json(best->variant.name) : nlohmann::json(nullptr);
   j["fig7"] = "fig7.json";
   if (!run.learning_curves.empty()) j["learning_curve"] = "learning-curve.csv";
+  if (run.shipped_model) {
+    nlohmann::json model = {{"file", run.shipped_model_path.string()},
+                            {"options", describe(run.shipped_model->options())}};
+    if (const auto& v = run.shipped_model->validation()) {
+      model["validation"] = {{"folds", v->folds},
+                             {"group_by", v->group_by},
+                             {"n", v->quality.n},
+                             {"rmse", v->quality.rmse},
+                             {"r2", result_json::numberOrNull(v->quality.r2)},
+                             {"spearman", result_json::numberOrNull(v->quality.spearman)}};
+    }
+    j["shipped_model"] = model;
+  }
   if (sensor) j["fig7_sensor"] = "fig7-sensor.json";
   if (rocky) j["rocky"] = "rocky/rocky.json";
   if (gauntlet) j["gauntlet"] = "gauntlet/gauntlet.json";
@@ -215,6 +228,28 @@ void markdownFindings(std::ostream& md, const ReproductionRun& run,
   }
   for (const auto& [rule, numbers] : rules)
     md << fmt::format("- ({}) {}.\n", numbers, rule);
+}
+
+// The shipped descriptor model the benchmark walks with: its own record of
+// how it was trained and validated (its file's provenance and validation).
+void markdownShippedModel(std::ostream& md, const ReproductionRun& run) {
+  if (!run.shipped_model) return;
+  const SlipModel& m = *run.shipped_model;
+  const SlipModelProvenance& p = m.provenance();
+  md << fmt::format(
+      "\n**The shipped descriptor model** (`{}`, the benchmark's `learned-model`): {} over {} "
+      "inputs, trained by `{}` on {} stances of {} trials (data {}). ",
+      run.shipped_model_path.filename().string(), describe(m.options()), m.inputNames().size(),
+      p.command, p.samples, p.groups, p.data_digest);
+  if (const auto& v = m.validation()) {
+    md << fmt::format(
+        "Held-out over {} folds of whole `{}` groups, best of {} candidates: rmse {:.4f}, r² "
+        "{:.3f}, Spearman ρ {:.3f} (n = {}).\n",
+        v->folds, v->group_by, v->candidates, v->quality.rmse, v->quality.r2, v->quality.spearman,
+        v->quality.n);
+  } else {
+    md << "Its file holds no validation.\n";
+  }
 }
 
 // Held-out r² against the number of training trials, one row per surface.
@@ -282,6 +317,7 @@ void markdownLearning(std::ostream& md, const ReproductionRun& run,
     }
   }
   markdownLearningCurves(md, run);
+  markdownShippedModel(md, run);
   md << "\n"
      << image(out, "fig4.png", "Fig. 4, primitive data") << "\n"
      << image(out, "fig5.png", "Fig. 5, primitive data") << "\n"
@@ -387,11 +423,15 @@ void markdownBenchmarkAndFiles(std::ostream& md, const ReproductionRun& run) {
               "## The terrain-family benchmark (not in the paper)\n\n{} walks per family and "
               "planner over seeded scenes of {} terrain families (stepping stones, rubble, "
               "blocks, pits, slopes, stairs, the paper's rough and rocky grounds and a mix; "
-              "docs/gauntlet.md), every planner on the same scenes with the same noise; the "
-              "learned planner uses {}. Falls are counted by cause; details, pictures of each "
-              "family and every walk in gauntlet/ (report.md, walks.csv).\n\n",
+              "docs/gauntlet.md), every planner on the same scenes with the same noise; "
+              "`learned` uses the best surface, {}, and `learned-model` the shipped descriptor "
+              "model, {} (what `--planner learned` loads; docs/learning.md). Falls are counted by "
+              "cause; details, pictures of each family and every walk in gauntlet/ (report.md, "
+              "walks.csv).\n\n",
               gauntlet->walks, gauntlet->families.size(),
-              best != nullptr ? best->variant.name : std::string("no surface (none fitted)"))
+              best != nullptr ? best->variant.name : std::string("no surface (none fitted)"),
+              run.shipped_model ? fmt::format("`{}`", run.shipped_model_path.filename().string())
+                                : std::string("not found (see Problems)"))
        << image(out, "gauntlet/gauntlet.png", "terrain-family benchmark") << "\n"
        << gauntletTableMarkdown(*gauntlet) << "\n";
   }

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +19,7 @@
 #include "foothold/experiments/reproduction.hpp"
 #include "foothold/learning/learning_curve.hpp"
 #include "foothold/learning/sample_set.hpp"
+#include "foothold/learning/slip_model.hpp"
 #include "foothold/selection/surface_planner.hpp"
 
 namespace foothold::experiments_detail {
@@ -64,6 +67,10 @@ struct ReproductionRun {
   std::optional<RockyScenarioResult> rocky;
   std::string rocky_error;  ///< the divergence, when the rocky scenario has no result
   std::optional<GauntletResult> gauntlet;
+  /// The shipped descriptor model the benchmark also walks with (`learned-model`;
+  /// defaultLearnedModelPath()), when it could be loaded.
+  std::shared_ptr<const SlipModel> shipped_model;
+  std::filesystem::path shipped_model_path;
   StageTimes stages;
   std::vector<std::string> problems;
   double wall_time = 0.0;  ///< [s]

@@ -109,6 +109,10 @@ TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
   EXPECT_NE(surfaces[0].at("validation_error").get<std::string>().find("groups"),
             std::string::npos);
   EXPECT_NE(md.find("| blocks | learned | 1 |"), std::string::npos) << md;
+  // The shipped descriptor model walks the benchmark too, and its record is reported.
+  EXPECT_NE(md.find("| blocks | learned-model | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("**The shipped descriptor model** (`learned.json`"), std::string::npos) << md;
+  EXPECT_GT(j.at("shipped_model").at("validation").at("n").get<int>(), 0);
   EXPECT_EQ(j.at("gauntlet"), "gauntlet/gauntlet.json");
   // One trial of random data cannot be cross-validated at any size: said so.
   EXPECT_EQ(j.at("learning_curve"), "learning-curve.csv");

@@ -4,7 +4,8 @@
 // decision surfaces with Figs. 4 and 5, the Fig. 6 window, the Fig. 7
 // comparison (on the true terrain and again on the structured-light sensor's
 // map), the rocky scenario of Figs. 8–10 with the best learned surface, and
-// the terrain-family benchmark (gauntlet.hpp) with the same surface; then it
+// the terrain-family benchmark (gauntlet.hpp) with the same surface and the
+// shipped descriptor model (`--planner learned`); then it
 // writes report.md and report.json, which set each of the paper's
 // findings (docs/design.md "The paper's findings") beside foothold's measured
 // numbers and a plain verdict (findings.hpp). Nothing in it is tuned towards
