@@ -87,7 +87,8 @@ std::string journalIdentity(const std::vector<EvaluationCondition>& conditions,
                     {"planner", static_cast<int>(c.planner.kind)},
                     {"flat", c.flat_terrain},
                     {"unavailable", c.unavailable},
-                    {"surface", c.planner.surface ? fnv1a64(c.planner.surface->toJson()) : 0}});
+                    {"surface", c.planner.surface ? fnv1a64(c.planner.surface->toJson()) : 0},
+                    {"model", c.planner.model ? fnv1a64(c.planner.model->toJson()) : 0}});
   }
   return nlohmann::json{
       {"evaluation_journal", 1},
@@ -242,8 +243,8 @@ EvaluationResult runEvaluation(const std::vector<EvaluationCondition>& condition
                                                   std::vector<EvaluationRun>(runs));
   for (const EvaluationCondition& c : conditions) {
     if (c.unavailable.empty() && c.planner.kind == PlannerSpec::Kind::kLearned &&
-        !c.planner.surface) {
-      throw InputError("evaluation: condition " + c.name + " has no surface");
+        !c.planner.surface && !c.planner.model) {
+      throw InputError("evaluation: condition " + c.name + " has no surface or model");
     }
   }
   JournalPlan plan;

@@ -91,8 +91,18 @@ Fig7PipelineResult runFig7Pipeline(const Fig7PipelineOptions& options) {
   // Like the collections, the walks resume when the pipeline runs again
   // with the same directory after a stop or a kill.
   const EvaluationJournal journal{options.out / (options.stem + ".journal"), true};
+  std::vector<EvaluationCondition> conditions = fig7Conditions(result.surfaces, options.evaluation);
+  for (const EvaluationCondition& extra : options.extra_conditions) {
+    for (const EvaluationCondition& c : conditions) {
+      if (c.name == extra.name) {
+        throw InputError("evaluation: a condition named '" + extra.name +
+                         "' is there already; give the extra planner another name");
+      }
+    }
+    conditions.push_back(extra);
+  }
   result.evaluation = runEvaluation(
-      fig7Conditions(result.surfaces, options.evaluation), options.evaluation, options.jobs,
+      conditions, options.evaluation, options.jobs,
       [&line](std::size_t done, std::size_t total) { line.update(done, total, 0, "walks"); },
       options.stop, journal);
   line.finish();

@@ -64,6 +64,31 @@ class Plotter {
   ReproductionRun& run_;
 };
 
+// The library's own learned scorer, `--planner learned` (the shipped
+// descriptor model), which Fig. 7 and the benchmark walk beside the paper's
+// surfaces; when it cannot be loaded that is a problem of the report, not of
+// the run, and the planner has no model.
+PlannerSpec shippedModelPlanner(ReproductionRun& run) {
+  if (run.shipped_model_path.empty()) {  // loaded once, by the first stage that asks
+    run.shipped_model_path = defaultLearnedModelPath();
+    try {
+      run.shipped_model = parsePlannerSpec("learned").model;
+      if (!run.shipped_model) {
+        run.problems.push_back("no learned-model planner: " + run.shipped_model_path.string() +
+                               " is a decision surface, not a descriptor model");
+      }
+    } catch (const InputError& e) {
+      run.problems.push_back(fmt::format("no learned-model planner: {}", std::string(e.what())));
+    }
+  }
+  PlannerSpec spec;
+  if (run.shipped_model) {
+    spec.kind = PlannerSpec::Kind::kLearned;
+    spec.model = run.shipped_model;
+  }
+  return spec;
+}
+
 // 1–3. Collection, learning and the Fig. 7 comparison on the true terrain.
 Fig7PipelineOptions collectAndEvaluate(ReproductionRun& run, const Plotter& plot) {
   const ReproduceOptions& options = run.options;
@@ -80,6 +105,10 @@ Fig7PipelineOptions collectAndEvaluate(ReproductionRun& run, const Plotter& plot
   fig7.progress = options.progress;
   fig7.stop = options.stop;
   fig7.keep_journal = true;
+  if (PlannerSpec model = shippedModelPlanner(run); model.model) {
+    model.selector = plan.evaluation.selector;
+    fig7.extra_conditions.push_back({"learned-model", std::move(model), false, ""});
+  }
   fig7.plots = plot.tool();
   const auto t = Clock::now();
   run.truth = runFig7Pipeline(fig7);
@@ -236,21 +265,10 @@ void runGauntletStage(ReproductionRun& run, const Plotter& plot) {
     learned.selector = plan.evaluation.selector;
     g.planners.push_back({"learned", learned});
   }
-  // The library's own learned scorer, `--planner learned` (the shipped
-  // descriptor model), beside the paper's surface; missing, it is a problem
-  // of the report, not of the run.
   std::uint64_t model_digest = 0;
-  run.shipped_model_path = defaultLearnedModelPath();
-  try {
-    PlannerSpec model = parsePlannerSpec("learned");
-    if (model.model) {
-      model_digest = fnv1a64(model.model->toJson());
-      run.shipped_model = model.model;
-      g.planners.push_back({"learned-model", std::move(model)});
-    }
-  } catch (const InputError& e) {
-    run.problems.push_back(
-        fmt::format("benchmark: no learned-model planner: {}", std::string(e.what())));
+  if (PlannerSpec model = shippedModelPlanner(run); model.model) {
+    model_digest = fnv1a64(model.model->toJson());
+    g.planners.push_back({"learned-model", std::move(model)});
   }
   ProgressLine line(options.progress, "gauntlet");
   g.progress = [&line](std::size_t done, std::size_t total) {

@@ -37,6 +37,7 @@ TEST_F(ExitCodeContract, EveryBadValueIsExitTwoWithTheToolsErrorLine) {
       {"scan --terrain MAP --speed -inf --out OUT.csv", "--speed"},
       {"walk --kind flat --approach-scan nan --out OUT", "--approach-scan"},
       {"evaluate --distance nan --out OUT", "--distance"},
+      {"evaluate --planner nominal --out OUT", "--planner"},
       {"render OUT --distance nan --out OUT", "--distance"},
       // Counts: zero or negative is an error, not a default.
       {"collect --strategy primitives --trials 0 --out OUT.csv", "--trials"},

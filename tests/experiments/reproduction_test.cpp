@@ -113,6 +113,8 @@ TEST_F(Reproduction, RunsEveryStageAndReportsEveryFinding) {
   EXPECT_NE(md.find("| blocks | learned-model | 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("**The shipped descriptor model** (`learned.json`"), std::string::npos) << md;
   EXPECT_GT(j.at("shipped_model").at("validation").at("n").get<int>(), 0);
+  // ... and Fig. 7, after the paper's conditions.
+  EXPECT_NE(md.find("| learned-model | 1 |"), std::string::npos) << md;
   EXPECT_EQ(j.at("gauntlet"), "gauntlet/gauntlet.json");
   // One trial of random data cannot be cross-validated at any size: said so.
   EXPECT_EQ(j.at("learning_curve"), "learning-curve.csv");

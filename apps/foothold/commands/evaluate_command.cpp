@@ -9,11 +9,13 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
+#include "foothold/harness/walk_run.hpp"
 
 namespace foothold::cli {
 namespace {
@@ -29,12 +31,28 @@ struct EvaluateOptions {
   int bins = DiscretiserParams{}.bins_per_axis;
   int degree = FitOptions{}.degree;
   bool quick = false;
+  std::vector<std::string> planners;
   std::string plots;
   std::string out;
 };
 
 std::string number(double v) {
   return std::isfinite(v) ? fmt::format("{:.4f}", v) : "nan";
+}
+
+// A `--planner` condition: the shipped descriptor model for "learned"
+// (named learned-model, apart from the paper's learned surfaces), else a
+// surface or model file named by its stem.
+EvaluationCondition extraCondition(const std::string& spec, const EvaluationProtocol& protocol) {
+  EvaluationCondition c;
+  c.planner = parsePlannerSpec(spec);
+  if (c.planner.kind != PlannerSpec::Kind::kLearned) {
+    throw InputError("--planner: '" + spec +
+                     "' is walked already; give learned or a surface or model file");
+  }
+  c.planner.selector = protocol.selector;
+  c.name = spec == "learned" ? "learned-model" : std::filesystem::path(spec).stem().string();
+  return c;
 }
 
 void runEvaluate(const EvaluateOptions& o) {
@@ -60,6 +78,8 @@ void runEvaluate(const EvaluateOptions& o) {
   options.evaluation.distance = o.distance;
   options.evaluation.map_source = parseMapSource(o.map_source);
   options.jobs = o.jobs;
+  for (const std::string& spec : o.planners)
+    options.extra_conditions.push_back(extraCondition(spec, options.evaluation));
   if (::isatty(::fileno(stderr)) != 0) options.progress = &std::cerr;
   const PlotToolStatus plots =
       findPlotTool(o.plots.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.plots));
@@ -116,6 +136,10 @@ void addEvaluateCommand(CLI::App& app) {
   sub->add_option("--degree", options->degree, "Polynomial degree (default 3).");
   sub->add_flag("--quick", options->quick,
                 "When collecting here, use the small protocols of `reproduce --quick`.");
+  sub->add_option("--planner", options->planners,
+                  "Also walk this learned planner as a condition (repeatable): learned (the "
+                  "shipped descriptor model, condition learned-model) or a surface or model "
+                  ".json file (condition named by its stem).");
   sub->add_option("--plots", options->plots,
                   "The figure script (default: $FOOTHOLD_PLOTS, else scripts/plots of the source "
                   "tree).");

@@ -32,6 +32,9 @@ struct Fig7PipelineOptions {
       defaultCollectionProtocol(CollectionStrategy::kPrimitives);
   LearningParams learning;
   EvaluationProtocol evaluation;
+  /// Conditions walked after the paper's (fig7Conditions), e.g. the shipped
+  /// descriptor model; their names must differ from every other condition's.
+  std::vector<EvaluationCondition> extra_conditions;
   std::string stem = "fig7";         ///< names of the result files
   int jobs = 0;                      ///< worker threads; 0 = one per core
   std::ostream* progress = nullptr;  ///< progress lines (a terminal), or nullptr
