@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -360,6 +362,85 @@ TEST(TerrainDescriptorsTest, BlockAndMapEqualThePerCellFunctionBitForBit) {
               << descriptorNames()[d];
         }
       }
+    }
+  }
+}
+
+// Heights that make ties and signed zeros likely: whole millimetres, zeros of
+// both signs, plateaus and holes. Max/min searches that visit the cells in
+// another order must still return the per-cell function's bits.
+HeightGrid tieMap(int rows, int cols, double resolution, std::mt19937& rng, double nan_fraction) {
+  HeightGrid map = makeMap(
+      rows, cols, [](double, double) { return 0.0; }, resolution);
+  std::uniform_int_distribution<int> level(-3, 3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (double& z : map.values()) {
+    const int l = level(rng);
+    z = l == 0 ? (unit(rng) < 0.5 ? -0.0 : 0.0) : 0.01 * l;
+    if (unit(rng) < nan_fraction) z = kNaN;
+  }
+  // A hole of unknown heights.
+  const int i0 = std::uniform_int_distribution<int>(0, rows - 1)(rng);
+  const int j0 = std::uniform_int_distribution<int>(0, cols - 1)(rng);
+  for (int i = i0; i < std::min(rows, i0 + 5); ++i)
+    for (int j = j0; j < std::min(cols, j0 + 7); ++j)
+      map(i, j) = kNaN;
+  return map;
+}
+
+void expectBlockEqualsCells(const HeightGrid& map, const CertaintyGrid* cert, CellIndex first,
+                            int rows, int cols, const TerrainDescriptorParams& p,
+                            DescriptorWorkspace& ws, const std::string& what) {
+  DescriptorBlock block;
+  computeDescriptorBlock(map, cert, first, rows, cols, p, ws, block);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const DescriptorVector v = computeDescriptors(map, cert, {first.row + r, first.col + c}, p);
+      for (std::size_t d = 0; d < kDescriptorCount; ++d) {
+        ASSERT_TRUE(sameValue(block.at(static_cast<D>(d), r, c), v[d]))
+            << what << " entry " << r << "," << c << " " << descriptorNames()[d] << ": block "
+            << block.at(static_cast<D>(d), r, c) << " cell " << v[d];
+      }
+    }
+  }
+}
+
+// As above over a wider range of parameters, resolutions and block shapes
+// (every width modulo the kernels' chunk), on maps of ties and signed zeros.
+TEST(TerrainDescriptorsTest, BlocksEqualThePerCellFunctionOverManyParameters) {
+  std::mt19937 rng(kSeed + 1);
+  DescriptorWorkspace ws;
+  const std::array<double, 4> resolutions = {0.005, 0.004, 0.0025, 0.01};
+  for (int trial = 0; trial < 24; ++trial) {
+    const double res = resolutions[static_cast<std::size_t>(trial) % resolutions.size()];
+    TerrainDescriptorParams p;
+    p.foot_radius = std::uniform_real_distribution<double>(0.002, 0.015)(rng);
+    if (trial % 3 == 0) p.foot_radius = res * (res < 0.0075 ? 2 : 1);  // a whole number of cells
+    p.plane_half_width = 1 + trial % 10;
+    p.edge_threshold =
+        trial % 4 == 0 ? 0.005 : std::uniform_real_distribution<double>(0.002, 0.05)(rng);
+    p.edge_max_distance = std::uniform_real_distribution<double>(0.004, 0.06)(rng);
+    if (trial % 5 == 0) p.edge_max_distance = std::min(0.2, 60 * res);  // the widest margin
+    const int rows = std::uniform_int_distribution<int>(1, 40)(rng);
+    const int cols = std::uniform_int_distribution<int>(1, 40)(rng);
+    HeightGrid map = tieMap(rows, cols, res, rng, 0.1);
+    if (trial % 2 == 1) {
+      const HeightGrid rough = randomMap(rows, cols, rng, 0.2);
+      std::copy(rough.values().begin(), rough.values().end(), map.values().begin());
+    }
+    CertaintyGrid certainty(map.geometry());
+    for (std::uint8_t& c : certainty.values())
+      c = static_cast<std::uint8_t>(std::uniform_int_distribution<int>(0, 5)(rng));
+    const CertaintyGrid* cert = trial % 3 == 1 ? nullptr : &certainty;
+    const std::string what = "trial " + std::to_string(trial);
+    expectBlockEqualsCells(map, cert, {0, 0}, rows, cols, p, ws, what + " map");
+    for (int b = 0; b < 3; ++b) {
+      const int block_rows = std::uniform_int_distribution<int>(1, 20)(rng);
+      const int block_cols = std::uniform_int_distribution<int>(1, 37)(rng);
+      const CellIndex first{std::uniform_int_distribution<int>(-block_rows - 2, rows + 2)(rng),
+                            std::uniform_int_distribution<int>(-block_cols - 2, cols + 2)(rng)};
+      expectBlockEqualsCells(map, cert, first, block_rows, block_cols, p, ws,
+                             what + " block " + std::to_string(b));
     }
   }
 }

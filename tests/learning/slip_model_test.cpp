@@ -271,6 +271,55 @@ TEST(SlipModel, PredictColumnsIsBitIdenticalToPredict) {
   }
 }
 
+// The shipped model (16 inputs, hinges of 3..7 knots) over columns of every
+// length up to 41, so that any grouping of cells into vectors has a partial
+// group; values at the knots, at the means, signed zeros, denormals, huge
+// values whose z overflows, NaN and infinities.
+TEST(SlipModel, PredictColumnsOfTheShippedModelIsBitIdenticalToPredict) {
+  const SlipModel m =
+      loadSlipModel(std::filesystem::path(FOOTHOLD_SOURCE_DIR) / "models" / "learned.json");
+  const std::size_t d = m.inputNames().size();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.5);
+  const auto value = [&](std::size_t i) {
+    const double mean = m.inputMeans()[i], scale = m.inputScales()[i];
+    const std::span<const double> knots = m.knots(i);
+    const double u = unit(rng);
+    if (u < 0.15 && !knots.empty()) {
+      return mean + knots[static_cast<std::size_t>(unit(rng) * knots.size())] * scale;
+    }
+    if (u < 0.2) return mean;
+    if (u < 0.25) return unit(rng) < 0.5 ? 0.0 : -0.0;
+    if (u < 0.27) return 4.9e-324;
+    if (u < 0.29) return unit(rng) < 0.5 ? 1e308 : -1e308;
+    if (u < 0.30) return kNaN;
+    if (u < 0.31) return unit(rng) < 0.5 ? kInf : -kInf;
+    return mean + normal(rng) * scale;
+  };
+  for (std::size_t n = 1; n <= 41; ++n) {
+    std::vector<std::vector<double>> columns(d, std::vector<double>(n));
+    for (std::size_t c = 0; c < n; ++c) {
+      // Most cells have every input finite, as on a map.
+      const bool clean = unit(rng) < 0.6;
+      for (std::size_t i = 0; i < d; ++i) {
+        columns[i][c] = clean ? m.inputMeans()[i] + normal(rng) * m.inputScales()[i] : value(i);
+      }
+    }
+    const std::vector<std::span<const double>> spans(columns.begin(), columns.end());
+    std::vector<double> out(n);
+    m.predictColumns(spans, out);
+    std::vector<double> x(d);
+    for (std::size_t c = 0; c < n; ++c) {
+      for (std::size_t i = 0; i < d; ++i)
+        x[i] = columns[i][c];
+      const double single = m.predict(x);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(out[c]), std::bit_cast<std::uint64_t>(single))
+          << n << " cells, cell " << c << ": " << out[c] << " vs " << single;
+    }
+  }
+}
+
 TEST(SlipModel, AConstantInputDoesNotBreakTheFit) {
   const std::vector<std::pair<double, double>> box = {{-1.0, 2.0}, {5.0, 5.0}};
   const auto truth = [](std::span<const double> x) { return 0.3 + 0.1 * x[0] * x[0]; };

@@ -2,9 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <memory>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "foothold/core/error.hpp"
 #include "foothold/features/terrain_descriptors.hpp"
@@ -79,6 +86,50 @@ TEST(SlipModelPlanner, ChoosesTheLeastQOfThePerCellDescriptors) {
   // (only the tilt's millimetre is left of the drop).
   const DescriptorVector chosen = computeDescriptors(map, nullptr, choice.cell);
   EXPECT_LT(chosen[static_cast<std::size_t>(Descriptor::kDrop30mm)], 0.001);
+}
+
+// With the shipped model, Q of every window cell is bit for bit the model's
+// prediction from that cell's own descriptors (computeDescriptors) and K3,
+// plus k·K4: the block and batched paths change no result.
+TEST(SlipModelPlanner, ShippedModelQIsBitIdenticalToThePerCellPrediction) {
+  const auto model = std::make_shared<const SlipModel>(
+      loadSlipModel(std::filesystem::path(FOOTHOLD_SOURCE_DIR) / "models" / "learned.json"));
+  HeightGrid map = stepMap(kEdgeCol, 0.03);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> noise(-0.004, 0.004);
+  for (double& z : map.values())
+    z += noise(rng);
+  map(28, 27) = std::numeric_limits<double>::quiet_NaN();
+  SlipModelPlanner selector(model);
+  SelectionWorkspace ws;
+  const LearnedPlannerParams params;
+  for (const Eigen::Vector2d& nominal :
+       {kOnTheEdge, Eigen::Vector2d(2 * kResolution, 3 * kResolution)}) {
+    (void)selector.choose({.map = map, .nominal_xy = nominal}, ws);
+    const auto& names = descriptorNames();
+    for (int i = 0; i < static_cast<int>(ws.q.size()); ++i) {
+      const CellIndex cell = ws.features.mapCell(i / 15, i % 15);
+      const DescriptorVector v = computeDescriptors(map, nullptr, cell);
+      std::vector<double> x;
+      for (const std::string& name : model->inputNames()) {
+        if (name == "K3") {
+          x.push_back(ws.features.k3[static_cast<std::size_t>(i)]);
+          continue;
+        }
+        const auto at = std::find(names.begin(), names.end(), name);
+        ASSERT_NE(at, names.end()) << name;
+        x.push_back(v[static_cast<std::size_t>(at - names.begin())]);
+      }
+      const double q = model->predict(x) + params.k * ws.features.k4[static_cast<std::size_t>(i)];
+      const double got = ws.q[static_cast<std::size_t>(i)];
+      if (std::isnan(q) || std::isnan(ws.features.z[static_cast<std::size_t>(i)])) {
+        EXPECT_TRUE(std::isnan(got)) << i;
+        continue;
+      }
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(q))
+          << "cell " << i << ": " << got << " vs " << q;
+    }
+  }
 }
 
 TEST(SlipModelPlanner, UnknownCellsAreExcluded) {
