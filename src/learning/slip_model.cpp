@@ -6,6 +6,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -70,8 +71,79 @@ void checkInputNames(const std::vector<std::string>& names, const char* what) {
   }
 }
 
+// predictColumns() predicts kGroupCells cells at a time where the compiler
+// can target AVX2 (GCC on x86-64; the CPU is asked at run time): z holds one
+// value per cell of the group and the basis below is walked once per group
+// with element-wise operations, so that each cell sees exactly the operations
+// of predictRow() in the same order (the module is built with
+// -ffp-contract=off) while the CPU keeps several independent sums in flight.
+// Elsewhere it predicts cell by cell. The 32-byte vectors never cross a call
+// that is not inlined into the AVX2 function, so the ABI note GCC gives for
+// them does not apply.
+#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(__clang__)
+#define FOOTHOLD_SLIP_GROUPS 1
+#pragma GCC diagnostic ignored "-Wpsabi"
+typedef double Vec __attribute__((vector_size(32)));
+typedef long long VecMask __attribute__((vector_size(32)));
+constexpr std::size_t kLanes = 4;
+constexpr std::size_t kGroupVecs = 4;
+constexpr std::size_t kGroupCells = kLanes * kGroupVecs;
+
+// The values of a group of cells, with the element-wise operations the basis uses.
+struct Lanes {
+  std::array<Vec, kGroupVecs> v;
+};
+[[gnu::always_inline]] inline Lanes operator*(const Lanes& a, const Lanes& b) noexcept {
+  Lanes r;
+  for (std::size_t k = 0; k < kGroupVecs; ++k)
+    r.v[k] = a.v[k] * b.v[k];
+  return r;
+}
+[[gnu::always_inline]] inline Lanes operator*(double a, const Lanes& b) noexcept {
+  Lanes r;
+  for (std::size_t k = 0; k < kGroupVecs; ++k)
+    r.v[k] = a * b.v[k];
+  return r;
+}
+[[gnu::always_inline]] inline Lanes operator-(const Lanes& a, double b) noexcept {
+  Lanes r;
+  for (std::size_t k = 0; k < kGroupVecs; ++k)
+    r.v[k] = a.v[k] - b;
+  return r;
+}
+[[gnu::always_inline]] inline Lanes& operator+=(Lanes& a, const Lanes& b) noexcept {
+  for (std::size_t k = 0; k < kGroupVecs; ++k)
+    a.v[k] += b.v[k];
+  return a;
+}
+[[gnu::always_inline]] inline Lanes& operator+=(Lanes& a, double b) noexcept {
+  for (std::size_t k = 0; k < kGroupVecs; ++k)
+    a.v[k] += b;
+  return a;
+}
+[[gnu::always_inline]] inline Lanes positivePart(const Lanes& h) noexcept {
+  Lanes r;
+  for (std::size_t k = 0; k < kGroupVecs; ++k)
+    r.v[k] = h.v[k] > 0.0 ? h.v[k] : Vec{};
+  return r;
+}
+#else
+#define FOOTHOLD_SLIP_GROUPS 0
+#endif
+
+[[gnu::always_inline]] inline double positivePart(double h) noexcept {
+  return h > 0.0 ? h : 0.0;
+}
+
+[[gnu::always_inline]] inline double clampedSlip(double sum, bool clamp, double lo,
+                                                 double hi) noexcept {
+  if (!clamp) return sum;
+  return sum < lo ? lo : (sum > hi ? hi : sum);
+}
+
 // Calls sink(t, b_t(z)) for every basis function t in basis order. The one
-// definition of the basis: the fit and every prediction go through it.
+// definition of the basis: the fit and every prediction go through it. Z is
+// double (one cell) or Lanes (a group of cells).
 struct BasisShape {
   SlipBasisKind kind = SlipBasisKind::kHinge;
   int degree = 0;
@@ -81,8 +153,9 @@ struct BasisShape {
   const std::size_t* offsets = nullptr;  // kHinge: dims + 1 offsets into knots
 };
 
-template <typename Sink>
-inline void forEachBasisFunction(const BasisShape& shape, const double* z, Sink&& sink) noexcept {
+template <typename Z, typename Sink>
+[[gnu::always_inline]] inline void forEachBasisFunction(const BasisShape& shape, const Z* z,
+                                                        Sink&& sink) noexcept {
   const std::size_t d = shape.dims;
   std::size_t t = 0;
   sink(t++, 1.0);
@@ -98,7 +171,7 @@ inline void forEachBasisFunction(const BasisShape& shape, const double* z, Sink&
     if (shape.degree >= 3) {
       for (std::size_t a = 0; a < d; ++a) {
         for (std::size_t b = a; b < d; ++b) {
-          const double ab = z[a] * z[b];
+          const Z ab = z[a] * z[b];
           for (std::size_t c = b; c < d; ++c)
             sink(t++, ab * z[c]);
         }
@@ -109,8 +182,7 @@ inline void forEachBasisFunction(const BasisShape& shape, const double* z, Sink&
   for (std::size_t i = 0; i < d; ++i) {
     sink(t++, z[i]);
     for (std::size_t j = shape.offsets[i]; j < shape.offsets[i + 1]; ++j) {
-      const double h = z[i] - shape.knots[j];
-      sink(t++, h > 0.0 ? h : 0.0);
+      sink(t++, positivePart(z[i] - shape.knots[j]));
     }
   }
   if (shape.interactions) {
@@ -120,6 +192,64 @@ inline void forEachBasisFunction(const BasisShape& shape, const double* z, Sink&
     }
   }
 }
+
+#if FOOTHOLD_SLIP_GROUPS
+// What the group kernel reads of a model.
+struct GroupModel {
+  BasisShape shape;
+  const double* coefficients;
+  const double* mean;
+  const double* scale;
+  bool clamp;
+  double slip_min;
+  double slip_max;
+};
+
+bool cpuHasAvx2() noexcept {
+  static const bool avx2 = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return avx2;
+}
+
+[[gnu::target("avx2")]] void predictGroups(const GroupModel& m,
+                                           std::span<const std::span<const double>> columns,
+                                           std::span<double> out) noexcept {
+  const std::size_t d = m.shape.dims;
+  const double* c = m.coefficients;
+  std::array<Lanes, kMaxSlipModelInputs> z;
+  for (std::size_t first = 0; first < out.size(); first += kGroupCells) {
+    // The lanes past the last cell compute from zeros and are not written.
+    const std::size_t cells = std::min(kGroupCells, out.size() - first);
+    std::array<VecMask, kGroupVecs> known;
+    known.fill(~VecMask{});
+    for (std::size_t i = 0; i < d; ++i) {
+      const double* column = columns[i].data() + first;
+      std::array<double, kGroupCells> tail;
+      if (cells < kGroupCells) {
+        tail.fill(0.0);
+        column = std::copy_n(column, cells, tail.data()) - cells;
+      }
+      for (std::size_t k = 0; k < kGroupVecs; ++k) {
+        Vec x;
+        std::memcpy(&x, column + k * kLanes, sizeof x);
+        known[k] &= (x - x) == 0.0;  // x − x is NaN for ±∞ and NaN: predictRow()'s isfinite
+        z[i].v[k] = (x - m.mean[i]) / m.scale[i];
+      }
+    }
+    Lanes sum = {};
+    forEachBasisFunction(m.shape, z.data(),
+                         [&sum, c](std::size_t t, const auto& v) { sum += c[t] * v; });
+    for (std::size_t l = 0; l < cells; ++l) {
+      out[first + l] =
+          known[l / kLanes][l % kLanes] != 0
+              ? clampedSlip(sum.v[l / kLanes][l % kLanes], m.clamp, m.slip_min, m.slip_max)
+              : kNaN;
+    }
+  }
+}
+#endif
 
 // Monomials of total degree <= degree in d variables: C(d + degree, degree).
 std::size_t monomialCount(std::size_t d, int degree) noexcept {
@@ -463,8 +593,7 @@ double SlipModel::predictRow(const double* x) const noexcept {
   const double* c = coefficients_.data();
   double sum = 0.0;
   forEachBasisFunction(shape, z.data(), [&sum, c](std::size_t t, double v) { sum += c[t] * v; });
-  if (!options_.clamp) return sum;
-  return sum < slip_min_ ? slip_min_ : (sum > slip_max_ ? slip_max_ : sum);
+  return clampedSlip(sum, options_.clamp, slip_min_, slip_max_);
 }
 
 double SlipModel::predict(std::span<const double> x) const noexcept {
@@ -486,6 +615,20 @@ void SlipModel::predictColumns(std::span<const std::span<const double>> columns,
                                   std::to_string(out.size()) + " cells");
     }
   }
+#if FOOTHOLD_SLIP_GROUPS
+  if (!coefficients_.empty() && cpuHasAvx2()) {
+    const GroupModel m{{options_.basis, options_.degree, options_.interactions, d,
+                        knot_values_.data(), knot_offsets_.data()},
+                       coefficients_.data(),
+                       mean_.data(),
+                       scale_.data(),
+                       options_.clamp,
+                       slip_min_,
+                       slip_max_};
+    predictGroups(m, columns, out);
+    return;
+  }
+#endif
   std::array<double, kMaxSlipModelInputs> x;
   for (std::size_t c = 0; c < out.size(); ++c) {
     for (std::size_t i = 0; i < d; ++i)
