@@ -375,7 +375,8 @@ HeightGrid tieMap(int rows, int cols, double resolution, std::mt19937& rng, doub
   std::uniform_int_distribution<int> level(-3, 3);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (double& z : map.values()) {
-    const int l = level(rng);
+    // Mostly zeros, so that whole discs hold nothing but zeros of both signs.
+    const int l = unit(rng) < 0.75 ? 0 : level(rng);
     z = l == 0 ? (unit(rng) < 0.5 ? -0.0 : 0.0) : 0.01 * l;
     if (unit(rng) < nan_fraction) z = kNaN;
   }
