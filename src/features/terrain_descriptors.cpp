@@ -245,12 +245,12 @@ FOOTHOLD_VEC_INLINE bool allSet(VecMask m) noexcept {
   return m[0] && m[1] && m[2] && m[3];
 }
 
-// Row buffer layout: descriptor d of padded column j at row_out[d·cols + j].
+// Row output layout: descriptor d of padded column j at out[d·cols + j].
 struct RowContext {
   const double* zc;  // first centre height of the row in the padded block
   int chunks;        // kChunk-wide chunks in the row
-  double* out;       // row buffer
-  std::size_t cols;  // padded columns of the row buffer (chunks · kChunk)
+  double* out;       // the row buffer, or the row in the block's output
+  std::size_t cols;  // distance between descriptors in `out`
 };
 
 FOOTHOLD_DESCRIPTOR_CLONES
@@ -604,8 +604,12 @@ void computeDescriptorBlock(const HeightGrid& map, const CertaintyGrid* certaint
     RowContext row;
     row.zc = ws.padded_.data() + static_cast<std::size_t>(r + pad) * width + pad;
     row.chunks = chunks;
-    row.out = ws.row_out_.data();
-    row.cols = static_cast<std::size_t>(padded_cols);
+    // A block of whole chunks is written in place; any other goes through
+    // the row buffer, as its chunks reach past the block's columns.
+    const bool in_place = padded_cols == cols;
+    row.out =
+        in_place ? out.values.data() + static_cast<std::size_t>(r) * cols : ws.row_out_.data();
+    row.cols = in_place ? cells : static_cast<std::size_t>(padded_cols);
     windowSumsRow(row, ws);
     dropRiseRow(row, ws);
     planeRow(row, ws, second_moment);
@@ -623,6 +627,7 @@ void computeDescriptorBlock(const HeightGrid& map, const CertaintyGrid* certaint
           row.out[d * row.cols + c] = kNaN;
       }
     }
+    if (in_place) continue;
     for (std::size_t d = 0; d < kCount; ++d) {
       std::copy_n(row.out + d * row.cols, cols,
                   out.values.data() + d * cells + static_cast<std::size_t>(r) * cols);
