@@ -18,14 +18,19 @@ std::string joined(const std::vector<std::string>& names) {
   return out.empty() ? "none" : out;
 }
 
-// Fisher–Yates with an explicit index rule, so that the permutation is the
-// same with every standard library (std::shuffle's is not specified).
-void shuffle(std::vector<std::size_t>& order, std::uint64_t seed) {
+// 0, 1, ..., count − 1 in an order drawn from `seed`: Fisher–Yates with an
+// explicit index rule, so that the permutation is the same with every
+// standard library (std::shuffle's is not specified).
+std::vector<std::size_t> shuffledOrder(std::size_t count, std::uint64_t seed) {
+  std::vector<std::size_t> order(count);
+  for (std::size_t g = 0; g < count; ++g)
+    order[g] = g;
   std::mt19937_64 rng(seed);
   for (std::size_t i = order.size(); i-- > 1;) {
     const auto j = static_cast<std::size_t>(rng() % (static_cast<std::uint64_t>(i) + 1));
     std::swap(order[i], order[j]);
   }
+  return order;
 }
 
 // The group index of every sample, and the sorted distinct keys (empty per sample).
@@ -90,10 +95,7 @@ FoldAssignment assignFolds(const SampleSet& samples, const CrossValidationOption
                      std::to_string(std::max<std::size_t>(2, groups)) + ")" +
                      (options.group_by.empty() ? "" : " or per-sample folds (--group-by none)"));
   }
-  std::vector<std::size_t> order(groups);
-  for (std::size_t g = 0; g < groups; ++g)
-    order[g] = g;
-  shuffle(order, options.seed);
+  const std::vector<std::size_t> order = shuffledOrder(groups, options.seed);
 
   FoldAssignment out;
   out.folds = options.folds;
@@ -122,10 +124,7 @@ SampleSet drawGroups(const SampleSet& samples, const std::string& group_by, std:
     throw InputError("cannot draw " + std::to_string(groups) + " groups of '" + group_by +
                      "' from samples that have " + std::to_string(available));
   }
-  std::vector<std::size_t> order(available);
-  for (std::size_t g = 0; g < available; ++g)
-    order[g] = g;
-  shuffle(order, seed);
+  const std::vector<std::size_t> order = shuffledOrder(available, seed);
   std::vector<bool> drawn(available, false);
   for (std::size_t position = 0; position < groups; ++position)
     drawn[order[position]] = true;
