@@ -1,5 +1,7 @@
 // Speed of the mapping module: fusing stripe frames into the elevation map
-// (CAS filter and plain mean), and simulating one sensor frame by ray casting.
+// (CAS filter and plain mean), the online map's frame and refresh for the
+// planners (with and without the smoothed heights of K1..K4), and simulating one
+// sensor frame by ray casting.
 //
 // The frames are real sensor output: the default structured-light sensor
 // carried at walking speed over the rocky terrain generator's default field,
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "foothold/mapping/elevation_map.hpp"
+#include "foothold/mapping/online_terrain_map.hpp"
 #include "foothold/mapping/structured_light_sensor.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 
@@ -81,6 +84,36 @@ void BM_IntegratePlainMean(benchmark::State& state) {
 }
 BENCHMARK(BM_IntegrateCas)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IntegratePlainMean)->Unit(benchmark::kMillisecond);
+
+// A frame into the online map and the refresh of the planners' snapshot
+// (and of the smoothed heights of K1..K4) after it, as a walk does when it
+// plans after every frame: the cost of the smoothing is the difference.
+void refreshRun(benchmark::State& state, CoefficientSmoothing smoothing) {
+  const RecordedRun& run = recordedRun();
+  ElevationMapParams params;
+  params.resolution = run.terrain.resolution();
+  params.coefficient_smoothing = smoothing;
+  for (auto _ : state) {
+    state.PauseTiming();
+    OnlineTerrainMap map(params, run.terrain.geometry(),
+                         run.trunk_poses.front().translation().head<2>());
+    state.ResumeTiming();
+    for (std::size_t k = 0; k < run.points.size(); ++k) {
+      map.integrateFrame(run.points[k], run.cameras[k], run.trunk_poses[k].translation().head<2>());
+      map.refresh();
+    }
+    benchmark::DoNotOptimize(map.height().values().data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * run.points.size()));
+}
+void BM_OnlineMapFrameAndRefresh_Unsmoothed(benchmark::State& state) {
+  refreshRun(state, CoefficientSmoothing::kNone);
+}
+void BM_OnlineMapFrameAndRefresh_Binomial3(benchmark::State& state) {
+  refreshRun(state, CoefficientSmoothing::kBinomial3);
+}
+BENCHMARK(BM_OnlineMapFrameAndRefresh_Unsmoothed)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OnlineMapFrameAndRefresh_Binomial3)->Unit(benchmark::kMillisecond);
 
 // One sensor frame (200 rays: march, refine, camera line of sight, noise).
 void BM_SensorFrame(benchmark::State& state) {

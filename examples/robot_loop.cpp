@@ -69,7 +69,9 @@ int run(const char* model_path) {
   // Decision: the learned slip model, scoring every cell of the window.
   auto scorer = std::make_shared<const SlipModel>(loadSlipModel(model_path));
   SlipModelPlanner selector(scorer);
-  PlannerFootholdSource footholds(model, selector, map.height(), &map.certainty(), &map.inferred());
+  // It computes the terrain descriptors from the map's smoothed heights.
+  PlannerFootholdSource footholds(model, selector, map.height(), &map.certainty(), &map.inferred(),
+                                  &map.coefficientHeight());
 
   // Control: 0.9 m forward in the tripod gait. The camera looks about 0.25 m
   // ahead of the trunk, so the first steps land on ground it has not seen:

@@ -6,13 +6,22 @@ namespace foothold {
 
 PlannerFootholdSource::PlannerFootholdSource(const HexapodModel& model, FootholdPlanner& planner,
                                              const HeightGrid& map, const CertaintyGrid* certainty,
-                                             const Grid<std::uint8_t>* inferred)
-    : model_(&model), planner_(&planner), map_(&map), certainty_(certainty), inferred_(inferred) {
+                                             const Grid<std::uint8_t>* inferred,
+                                             const HeightGrid* coefficient_map)
+    : model_(&model),
+      planner_(&planner),
+      map_(&map),
+      certainty_(certainty),
+      inferred_(inferred),
+      coefficient_map_(coefficient_map) {
   if (certainty != nullptr && !certainty->geometry().sameAs(map.geometry())) {
     throw InputError("foothold source: the certainty layer's geometry differs from the map's");
   }
   if (inferred != nullptr && !inferred->geometry().sameAs(map.geometry())) {
     throw InputError("foothold source: the inferred layer's geometry differs from the map's");
+  }
+  if (coefficient_map != nullptr && !coefficient_map->geometry().sameAs(map.geometry())) {
+    throw InputError("foothold source: the coefficient heights' geometry differs from the map's");
   }
   workspace_.resize(planner.windowSize());
 }
@@ -31,7 +40,8 @@ ProvidedFoothold PlannerFootholdSource::choose(const FootholdRequest& request) {
                             .foot_direction = request.touchdown_direction,
                             .certainty = certainty_,
                             .inferred = inferred_,
-                            .reachable = &reachable};
+                            .reachable = &reachable,
+                            .coefficient_map = coefficient_map_};
   const FootholdChoice choice = planner_->choose(query, workspace_);
   ProvidedFoothold answer;
   if (!choice.found) return answer;

@@ -20,6 +20,7 @@
 #include "foothold/harness/progress_line.hpp"
 #include "foothold/harness/result_json.hpp"
 #include "foothold/harness/sample_files.hpp"
+#include "foothold/mapping/elevation_map.hpp"
 #include "reproduction_run.hpp"
 
 #ifndef FOOTHOLD_VERSION
@@ -362,8 +363,11 @@ void markdownFig6And7(std::ostream& md, const ReproductionRun& run) {
               "### On the sensor's map\n\nThe same runs with every planner reading the CAS "
               "elevation map the simulated structured-light sensor builds during the walk, "
               "started with the frames of a {:.2f} m approach to the start pose "
-              "(docs/mapping.md, \"Starting on the sensor map\").\n\n",
-              kDefaultApproachScan)
+              "(docs/mapping.md, \"Starting on the sensor map\"); the decision surfaces compute "
+              "K1..K4 from its heights smoothed by `coefficient_smoothing: {}` (docs/mapping.md, "
+              "\"Smoothing the heights of K1..K4\").\n\n",
+              kDefaultApproachScan,
+              coefficientSmoothingName(ElevationMapParams{}.coefficient_smoothing))
        << fig7Table(sensor->evaluation) << "\n"
        << image(out, "fig7-sensor.png", "Fig. 7 on the sensor map") << "\n";
   }

@@ -93,6 +93,9 @@ class SensorMapping {
 
   void refresh() { map_.refresh(); }
   [[nodiscard]] const HeightGrid& height() const noexcept { return map_.height(); }
+  [[nodiscard]] const HeightGrid& coefficientHeight() const noexcept {
+    return map_.coefficientHeight();
+  }
   [[nodiscard]] const CertaintyGrid& certainty() const noexcept { return map_.certainty(); }
   [[nodiscard]] const Grid<std::uint8_t>& inferred() const noexcept { return map_.inferred(); }
 
@@ -497,13 +500,15 @@ class ActiveWalk {
     const HeightGrid* map = &setup_.terrain;
     const CertaintyGrid* certainty = nullptr;
     const Grid<std::uint8_t>* inferred = nullptr;
+    const HeightGrid* coefficient_map = nullptr;
     if (setup_.map_source == MapSource::kSensor) {
       mapping_.emplace(setup_, result_.start.head<2>(), result_.seed ^ 0xda942042e4dd58b5ULL);
       map = &mapping_->height();
       certainty = &mapping_->certainty();
       inferred = &mapping_->inferred();
+      coefficient_map = &mapping_->coefficientHeight();
     }
-    planner_source_.emplace(setup_.model, *planner_, *map, certainty, inferred);
+    planner_source_.emplace(setup_.model, *planner_, *map, certainty, inferred, coefficient_map);
     source_ = &*planner_source_;
     if (mapping_) source_ = &mapped_.emplace(*planner_source_, *mapping_);
     result_.planner = std::string(planner_->name());
@@ -682,7 +687,11 @@ void writeWalkResults(const WalkResult& r, const WalkSetup& setup,
   j["seeded"] = r.seeded;
   j["planner"] = r.planner;
   j["map_source"] = std::string(toString(setup.map_source));
-  if (setup.map_source == MapSource::kSensor) j["approach_scan"] = setup.approach_scan;
+  if (setup.map_source == MapSource::kSensor) {
+    j["approach_scan"] = setup.approach_scan;
+    j["coefficient_smoothing"] =
+        std::string(coefficientSmoothingName(setup.map.coefficient_smoothing));
+  }
   j["select_at"] = std::string(toString(setup.gait.select_at));
   j["robot"] = setup.model.name();
   j["start"] = {

@@ -8,6 +8,7 @@ foothold_add_module(mapping
     straight_scan.cpp
     mapping_config.cpp
     online_terrain_map.cpp
+    height_smoothing.cpp
     scan_summary.cpp
   DEPENDS foothold::grid Eigen3::Eigen
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

@@ -62,6 +62,7 @@ ElevationMapParams parseElevationMapParams(std::string_view yaml_text,
   root.read("median_min_neighbours", p.median_min_neighbours);
   root.read("fill_min_neighbours", p.fill_min_neighbours);
   root.readNumberOrInfinity("fill_max_spread", p.fill_max_spread);
+  root.readEnum("coefficient_smoothing", p.coefficient_smoothing, parseCoefficientSmoothing);
   root.finish();
   root.withSource([&] { p.validate(); });
   return p;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "foothold/core/error.hpp"
 
@@ -13,6 +14,23 @@ OnlineTerrainMap::OnlineTerrainMap(const ElevationMapParams& params, const GridG
   if (area.rows <= 0 || area.cols <= 0) {
     throw InputError("online terrain map: the area must have at least one cell");
   }
+  if (smoothing()) smoothed_ = HeightGrid(area, std::numeric_limits<double>::quiet_NaN());
+}
+
+CellBlock OnlineTerrainMap::cellsOf(const Eigen::AlignedBox2d& region, int margin) const {
+  const GridGeometry& g = area();
+  auto index = [&g](double value, double origin, bool up) {
+    const double t = (value - origin) / g.resolution;
+    const double bound = up ? std::ceil(t) : std::floor(t);
+    return static_cast<int>(
+        std::clamp(bound, -2.0, static_cast<double>(std::max(g.rows, g.cols)) + 2.0));
+  };
+  CellBlock block;
+  block.first_col = index(region.min().x(), g.origin.x(), false) - margin;
+  block.last_col = index(region.max().x(), g.origin.x(), true) + margin;
+  block.first_row = index(region.min().y(), g.origin.y(), false) - margin;
+  block.last_row = index(region.max().y(), g.origin.y(), true) + margin;
+  return block;
 }
 
 void OnlineTerrainMap::markChanged(const Eigen::AlignedBox2d& box) {
@@ -51,6 +69,8 @@ int OnlineTerrainMap::integrateFootContact(const Eigen::Vector3d& contact_point,
 void OnlineTerrainMap::refresh() {
   if (pending_.isEmpty()) return;
   map_.mergeKnownInto(snapshot_, pending_);
+  // A changed cell also changes the smoothed height of its neighbours.
+  if (smoothing()) smoothHeightsBinomial3(snapshot_.height, smoothed_, cellsOf(pending_, 1));
   pending_.setEmpty();
 }
 

@@ -30,7 +30,9 @@ SurfacePlanner::SurfacePlanner(std::shared_ptr<const DecisionSurface> surface,
 
 FootholdChoice SurfacePlanner::choose(const FootholdQuery& query, SelectionWorkspace& workspace) {
   // Every score and label is written below, so the buffers need no clearing.
-  detail::prepareSearch(query, params_.window, workspace);
+  // The surface's K1..K4 come from the coefficient heights when the query has
+  // them (a sensor map's noise swamps K1; FootholdQuery::coefficient_map).
+  detail::prepareSearch(query, params_.window, workspace, query.coefficientMap());
   const FeatureWindow& f = workspace.features;
   const std::size_t n = workspace.q.size();
   const detail::CertaintyTest certainty(query, params_.certainty);

@@ -28,6 +28,10 @@ void checkQuery(const FootholdQuery& query) {
   if (query.inferred != nullptr && !query.inferred->geometry().sameAs(query.map.geometry())) {
     throw InputError("the inferred-cell mask's geometry differs from the elevation map's");
   }
+  if (query.coefficient_map != nullptr &&
+      !query.coefficient_map->geometry().sameAs(query.map.geometry())) {
+    throw InputError("the coefficient heights' geometry differs from the elevation map's");
+  }
 }
 
 void startSearch(const FootholdQuery& query, int window, SelectionWorkspace& workspace) {
@@ -37,13 +41,33 @@ void startSearch(const FootholdQuery& query, int window, SelectionWorkspace& wor
 }
 
 void prepareSearch(const FootholdQuery& query, int window, SelectionWorkspace& workspace) {
+  prepareSearch(query, window, workspace, query.map);
+}
+
+void prepareSearch(const FootholdQuery& query, int window, SelectionWorkspace& workspace,
+                   const HeightGrid& coefficient_heights) {
   checkQuery(query);
   if (workspace.size() != window || workspace.q.size() != workspace.features.z.size() ||
       workspace.exclusion.size() != workspace.features.z.size() ||
       workspace.scratch.size() != workspace.features.z.size()) {
     workspace.resize(window);
   }
-  computeWindowCoefficients(query.map, query.nominal_xy, query.foot_direction, workspace.features);
+  FeatureWindow& f = workspace.features;
+  if (!coefficient_heights.geometry().sameAs(query.map.geometry())) {
+    throw InputError("the coefficient heights' geometry differs from the elevation map's");
+  }
+  computeWindowCoefficients(coefficient_heights, query.nominal_xy, query.foot_direction, f);
+  if (&coefficient_heights == &query.map) return;
+  // Only the coefficients read the smoothed heights: a foothold stands at the
+  // map's own height.
+  const HeightGrid& map = query.map;
+  for (int r = 0; r < f.size; ++r) {
+    for (int c = 0; c < f.size; ++c) {
+      const CellIndex cell = f.mapCell(r, c);
+      f.z[static_cast<std::size_t>(r * f.size + c)] =
+          map.geometry().contains(cell) ? map(cell) : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
 }
 
 // Branch-free so that the compiler can vectorise it; the clones perform the

@@ -20,6 +20,10 @@ void startSearch(const FootholdQuery& query, int window, SelectionWorkspace& wor
 /// startSearch() without clearing scores and labels, for a planner that
 /// writes every one of them.
 void prepareSearch(const FootholdQuery& query, int window, SelectionWorkspace& workspace);
+/// prepareSearch() with K1..K4 computed from `coefficient_heights` (query.map
+/// or query.coefficient_map); the window's heights stay query.map's.
+void prepareSearch(const FootholdQuery& query, int window, SelectionWorkspace& workspace,
+                   const HeightGrid& coefficient_heights);
 
 /// Per-cell inputs of labelCells() (arrays of the window's size).
 struct LabelInputs {

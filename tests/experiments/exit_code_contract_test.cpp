@@ -50,6 +50,8 @@ TEST_F(ExitCodeContract, EveryBadValueIsExitTwoWithTheToolsErrorLine) {
        "resolution"},
       {"collect --strategy primitives --distance -1 --out OUT.csv", "distance"},
       {"walk --kind flat --approach-scan 11 --out OUT", "approach_scan"},
+      {"walk --kind flat --map-config MAP --out OUT", "--map-source sensor"},
+      {"walk --kind flat --map-source sensor --map-config MAP --out OUT", "map config"},
       // Options the command would otherwise ignore.
       {"collect --strategy families --distance 0.3 --out OUT.csv", "--distance"},
       {"train --degree 2 --out OUT.json", "--basis"},

@@ -112,6 +112,40 @@ TEST_F(ExperimentCommands, TrainWritesAValidatedModelThatWalks) {
   }
 }
 
+// A decision surface reads its K1..K4 from the sensor map smoothed unless
+// the map config says none; the walk's summary names the setting, and it
+// changes the walk.
+TEST_F(ExperimentCommands, WalkTakesTheMapConfigOfItsSensorMap) {
+  {
+    std::ofstream samples(dir_ / "samples.csv");
+    samples << "K1,K2,K3,K4,slip\n";
+    for (int i = 0; i < 60; ++i) {
+      const double k1 = 0.001 * (i % 9 - 4), k2 = 0.0005 * i;
+      samples << k1 << ',' << k2 << ",3,0," << 0.05 + 8.0 * k1 + 2.0 * k2 << '\n';
+    }
+  }
+  const auto learn =
+      runCli("learn --samples " + (dir_ / "samples.csv").string() +
+             " --inputs K1,K2 --degree 1 --folds 0 --out " + (dir_ / "s.json").string());
+  ASSERT_EQ(learn.exit_code, 0) << learn.output;
+  const std::string walk = "walk --kind rough --terrain-seed 2 --path 'forward 0.1' --planner " +
+                           (dir_ / "s.json").string() + " --map-source sensor --seed 3 --out ";
+  const auto smoothed_run = runCli(walk + (dir_ / "smoothed").string());
+  ASSERT_EQ(smoothed_run.exit_code, 0) << smoothed_run.output;
+  {
+    std::ofstream config(dir_ / "map.yaml");
+    config << "coefficient_smoothing: none\n";
+  }
+  const auto raw =
+      runCli(walk + (dir_ / "raw").string() + " --map-config " + (dir_ / "map.yaml").string());
+  ASSERT_EQ(raw.exit_code, 0) << raw.output;
+  const auto smoothed = nlohmann::json::parse(readFile(dir_ / "smoothed" / "summary.json"));
+  const auto unsmoothed = nlohmann::json::parse(readFile(dir_ / "raw" / "summary.json"));
+  EXPECT_EQ(smoothed["coefficient_smoothing"], "binomial3");
+  EXPECT_EQ(unsmoothed["coefficient_smoothing"], "none");
+  EXPECT_NE(readFile(dir_ / "smoothed" / "stances.csv"), readFile(dir_ / "raw" / "stances.csv"));
+}
+
 TEST_F(ExperimentCommands, EvaluateLearnsFourSurfacesAndWritesFig7) {
   // Sample files as `collect` writes them (collection itself is tested above):
   // slip rising with K2 and with the tilt of the normal K3.

@@ -7,5 +7,6 @@ foothold_add_test(mapping
     mapping_config_test.cpp
     straight_scan_test.cpp
     online_terrain_map_test.cpp
+    height_smoothing_test.cpp
     scan_command_test.cpp
   DEPENDS foothold::mapping foothold::grid foothold::core)

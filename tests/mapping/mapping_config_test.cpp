@@ -60,6 +60,7 @@ TEST(MappingConfig, ShippedMapConfigHoldsTheDefaults) {
   EXPECT_EQ(loaded.median_min_neighbours, d.median_min_neighbours);
   EXPECT_EQ(loaded.fill_min_neighbours, d.fill_min_neighbours);
   EXPECT_EQ(loaded.fill_max_spread, d.fill_max_spread);
+  EXPECT_EQ(loaded.coefficient_smoothing, d.coefficient_smoothing);
 }
 
 TEST(MappingConfig, ReadsValuesAndConvertsDegrees) {
@@ -75,8 +76,11 @@ TEST(MappingConfig, ReadsValuesAndConvertsDegrees) {
 
   ElevationMapParams base;
   base.resolution = 0.01;
-  const ElevationMapParams m = parseElevationMapParams("filter: none\nsize: [0.5, 0.4]\n", base);
+  const ElevationMapParams m = parseElevationMapParams(
+      "filter: none\nsize: [0.5, 0.4]\ncoefficient_smoothing: none\n", base);
   EXPECT_EQ(m.filter, MapFilter::kNone);
+  EXPECT_EQ(m.coefficient_smoothing, CoefficientSmoothing::kNone);
+  EXPECT_THROW((void)parseElevationMapParams("coefficient_smoothing: median\n"), InputError);
   EXPECT_EQ(m.size, Eigen::Vector2d(0.5, 0.4));
   EXPECT_EQ(m.resolution, 0.01);
   EXPECT_NO_THROW((void)parseSensorParams(""));  // empty document: all defaults

@@ -77,13 +77,18 @@ TEST(ElevationMapContact, OutsideTheWindowNothingIsWrittenAndBadInputIsRefused) 
 }
 
 // The region-limited refresh gives exactly the snapshot that merging the
-// whole window after every frame gives, while the window scrolls.
-TEST(OnlineTerrainMap, RefreshEqualsAFullMergeAfterEveryFrame) {
+// whole window after every frame gives, and coefficient heights equal to
+// smoothing that whole merge (when the map's parameters ask for it), while
+// the window scrolls.
+void expectRefreshEqualsAFullMerge(CoefficientSmoothing smoothing) {
+  ElevationMapParams params = smallWindow();
+  params.coefficient_smoothing = smoothing;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> offset(-0.08, 0.08), noise(-0.003, 0.003);
-  OnlineTerrainMap online(smallWindow(), area(), Eigen::Vector2d::Zero());
-  ElevationMap reference(smallWindow(), Eigen::Vector2d::Zero(), area().origin);
+  OnlineTerrainMap online(params, area(), Eigen::Vector2d::Zero());
+  ElevationMap reference(params, Eigen::Vector2d::Zero(), area().origin);
   MapSnapshot full(area());
+  HeightGrid smoothed(area(), std::nan(""));
   std::vector<Eigen::Vector3d> points;
   for (int frame = 0; frame < 60; ++frame) {
     const Eigen::Vector2d robot(-0.1 + 0.01 * frame, 0.02 * std::sin(0.3 * frame));
@@ -107,23 +112,47 @@ TEST(OnlineTerrainMap, RefreshEqualsAFullMergeAfterEveryFrame) {
     online.refresh();
     EXPECT_FALSE(online.stale());
     reference.mergeKnownInto(full);
-    const auto h = online.height().values();
+    const HeightGrid* expected_height = &full.height;
+    if (smoothing == CoefficientSmoothing::kBinomial3) {
+      smoothHeightsBinomial3(full.height, smoothed, {0, area().rows - 1, 0, area().cols - 1});
+      expected_height = &smoothed;
+    }
+    const auto h = online.coefficientHeight().values();
+    const auto raw = online.height().values();
     const auto c = online.certainty().values();
     const auto f = online.inferred().values();
-    const auto hr = full.height.values();
+    const auto hr = expected_height->values();
+    const auto rawr = full.height.values();
     const auto cr = full.certainty.values();
     const auto fr = full.inferred.values();
     int differing = 0;
     for (std::size_t i = 0; i < h.size(); ++i) {
-      if (!sameValue(h[i], hr[i]) || c[i] != static_cast<double>(cr[i]) || f[i] != fr[i])
+      if (!sameValue(h[i], hr[i]) || !sameValue(raw[i], rawr[i]) || c[i] != cr[i] || f[i] != fr[i])
         ++differing;
     }
     ASSERT_EQ(differing, 0) << "frame " << frame;
   }
   int known = 0;
-  for (double v : online.height().values())
+  int smoothed_cells = 0;
+  for (std::size_t i = 0; i < online.height().values().size(); ++i) {
+    const double v = online.coefficientHeight().values()[i];
     known += std::isnan(v) ? 0 : 1;
+    smoothed_cells += !std::isnan(v) && v != online.height().values()[i] ? 1 : 0;
+  }
   EXPECT_GT(known, 3000);  // the scrolling window mapped more than its own 1600 cells
+  if (smoothing == CoefficientSmoothing::kNone) {
+    EXPECT_EQ(smoothed_cells, 0);
+  } else {
+    EXPECT_GT(smoothed_cells, known / 2);  // the test sees the smoothing at work
+  }
+}
+
+TEST(OnlineTerrainMap, RefreshEqualsAFullMergeAfterEveryFrame) {
+  expectRefreshEqualsAFullMerge(CoefficientSmoothing::kNone);
+}
+
+TEST(OnlineTerrainMap, SmoothedRefreshEqualsSmoothingAFullMergeAfterEveryFrame) {
+  expectRefreshEqualsAFullMerge(CoefficientSmoothing::kBinomial3);
 }
 
 TEST(OnlineTerrainMap, AnEmptyAreaIsRefused) {

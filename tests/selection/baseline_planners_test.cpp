@@ -160,6 +160,28 @@ TEST(HeuristicPlanner, RejectsHoles) {
   EXPECT_GT(countReason(ws, ExclusionReason::kHole), 9);
 }
 
+// The heuristic judges the map itself: coefficient heights meant for the
+// decision surface (here a flat grid that hides the pit) change nothing.
+TEST(HeuristicPlanner, IgnoresTheCoefficientHeights) {
+  HeightGrid map(testing::testGeometry(), 0.0);
+  for (int r = 0; r < map.rows(); ++r) {
+    for (int c = 0; c < map.cols(); ++c) {
+      if ((cellCentre(map.geometry(), {r, c}) - kCentre).norm() < 0.02) map(r, c) = -0.02;
+    }
+  }
+  const HeightGrid flat(map.geometry(), 0.0);
+  HeuristicPlanner planner;
+  SelectionWorkspace plain;
+  SelectionWorkspace with_coefficients;
+  const FootholdChoice a = planner.choose({.map = map, .nominal_xy = kCentre}, plain);
+  const FootholdChoice b = planner.choose(
+      {.map = map, .nominal_xy = kCentre, .coefficient_map = &flat}, with_coefficients);
+  ASSERT_TRUE(a.found && b.found);
+  EXPECT_EQ(a.cell.row, b.cell.row);
+  EXPECT_EQ(a.cell.col, b.cell.col);
+  EXPECT_EQ(plain.exclusion, with_coefficients.exclusion);
+}
+
 TEST(HeuristicPlanner, RejectsBadParameters) {
   HeuristicParams p;
   p.max_slope = 0.0;

@@ -231,5 +231,30 @@ TEST(SurfacePlanner, RejectsBadParametersAndQueries) {
                InputError);
 }
 
+// With coefficient heights in the query, K1..K4 come from them and the
+// foothold's height from the map: on a step map whose coefficient heights
+// are flat, every cell scores alike and the nominal cell wins.
+TEST(SurfacePlanner, ReadsItsCoefficientsFromTheCoefficientHeights) {
+  const HeightGrid map = stepMap(kEdgeCol, kStepHeight);
+  const HeightGrid flat(map.geometry(), 0.0);
+  SurfacePlanner selector(k2PenaltySurface());
+  SelectionWorkspace ws;
+  const FootholdChoice choice =
+      selector.choose({.map = map, .nominal_xy = kOnTheEdge, .coefficient_map = &flat}, ws);
+  ASSERT_TRUE(choice.found);
+  for (std::size_t i = 0; i < ws.q.size(); ++i) {
+    ASSERT_EQ(ws.features.k2[i], 0.0);
+    const CellIndex c = ws.features.mapCell(static_cast<int>(i) / 15, static_cast<int>(i) % 15);
+    ASSERT_EQ(ws.features.z[i], map(c)) << "the window's heights are the map's";
+  }
+  EXPECT_EQ(ws.features.k4[static_cast<std::size_t>(choice.window_index)], 0.0);
+  EXPECT_EQ(choice.position.z(), map(choice.cell));
+
+  const HeightGrid other(GridGeometry{.rows = 10, .cols = 10, .resolution = kResolution}, 0.0);
+  EXPECT_THROW(
+      (void)selector.choose({.map = map, .nominal_xy = kOnTheEdge, .coefficient_map = &other}, ws),
+      InputError);
+}
+
 }  // namespace
 }  // namespace foothold

@@ -22,6 +22,7 @@
 #include "foothold/core/error.hpp"
 #include "foothold/grid/map_io.hpp"
 #include "foothold/harness/walk_run.hpp"
+#include "foothold/mapping/mapping_config.hpp"
 #include "foothold/robot/hexapod_yaml.hpp"
 #include "foothold/sim/simulation_yaml.hpp"
 #include "foothold/terrain/terrain_family.hpp"
@@ -43,6 +44,8 @@ struct WalkOptions {
   std::string path = "forward 0.5";
   std::string map_source = "truth";
   double approach_scan = kDefaultApproachScan;
+  std::string sensor_config;
+  std::string map_config;
   std::string select_at;
   std::string robot;
   std::string gait;
@@ -103,6 +106,14 @@ void runWalkCommand(const WalkOptions& o) {
   setup.planner = parsePlannerSpec(o.planner);
   setup.map_source = parseMapSource(o.map_source);
   setup.approach_scan = o.approach_scan;
+  if (!o.sensor_config.empty() || !o.map_config.empty()) {
+    if (setup.map_source != MapSource::kSensor) {
+      throw InputError(
+          "--sensor and --map-config configure the sensor map: give --map-source sensor");
+    }
+    if (!o.sensor_config.empty()) setup.sensor = loadSensorParams(o.sensor_config);
+    if (!o.map_config.empty()) setup.map = loadElevationMapParams(o.map_config, setup.map);
+  }
   if (o.seed_option->count() > 0) setup.seed = o.seed;
   if (!o.start.empty()) {
     const Eigen::Vector3d s = parseVector3(o.start, "--start");
@@ -204,6 +215,12 @@ void addWalkCommand(CLI::App& app) {
                   "With --map-source sensor: the map starts with what the sensor saw on the last "
                   "D metres of a straight approach to the start (default 0.5; 0 = put down by "
                   "hand, with nothing mapped).");
+  sub->add_option("--sensor", options->sensor_config,
+                  "With --map-source sensor: sensor parameters, YAML (default: built-in, as "
+                  "configs/sensor.yaml).");
+  sub->add_option("--map-config", options->map_config,
+                  "With --map-source sensor: elevation-map / CAS parameters, YAML, e.g. "
+                  "coefficient_smoothing (default: built-in, as configs/elevation_map.yaml).");
   sub->add_option("--select-at", options->select_at,
                   "end-of-swing (the paper's timing, default) or before-swing.");
   sub->add_option("--robot", options->robot,

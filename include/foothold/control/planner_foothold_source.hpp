@@ -23,11 +23,15 @@ namespace foothold {
 /// between calls (a map being built) but not their geometry.
 class PlannerFootholdSource final : public FootholdSource {
  public:
-  /// `certainty` and `inferred` are optional layers on the map's geometry
-  /// (InputError when their geometry differs).
+  /// `certainty` and `inferred` are optional layers on the map's geometry,
+  /// and so is `coefficient_map`, the heights the planner computes the
+  /// terrain coefficients from (FootholdQuery::coefficient_map; InputError
+  /// when a geometry differs). The foot support test and terrainHeight()
+  /// read `map`.
   PlannerFootholdSource(const HexapodModel& model, FootholdPlanner& planner, const HeightGrid& map,
                         const CertaintyGrid* certainty = nullptr,
-                        const Grid<std::uint8_t>* inferred = nullptr);
+                        const Grid<std::uint8_t>* inferred = nullptr,
+                        const HeightGrid* coefficient_map = nullptr);
 
   [[nodiscard]] std::string_view name() const noexcept override { return planner_->name(); }
   ProvidedFoothold choose(const FootholdRequest& request) override;
@@ -43,6 +47,7 @@ class PlannerFootholdSource final : public FootholdSource {
   const HeightGrid* map_;
   const CertaintyGrid* certainty_;
   const Grid<std::uint8_t>* inferred_;
+  const HeightGrid* coefficient_map_;
   SelectionWorkspace workspace_;
 };
 

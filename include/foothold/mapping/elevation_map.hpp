@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "foothold/grid/grid.hpp"
+#include "foothold/mapping/height_smoothing.hpp"
 #include "foothold/mapping/range_noise.hpp"
 
 namespace foothold {
@@ -67,6 +68,10 @@ struct ElevationMapParams {
   /// range (max − min) must not exceed this [m], > 0. Keeps a shadow beside a
   /// step from being filled with the top's height; +∞ fills regardless.
   double fill_max_spread = 0.02;
+  /// What the heights the decision surfaces compute K1..K4 from get
+  /// (OnlineTerrainMap::coefficientHeight; height_smoothing.hpp). The map's
+  /// own estimates are never smoothed.
+  CoefficientSmoothing coefficient_smoothing = CoefficientSmoothing::kBinomial3;
 
   /// Throws InputError naming the first parameter out of range.
   void validate() const;

@@ -4,7 +4,11 @@
 // terrain patch) that the foothold selector reads.
 //
 // The snapshot accumulates: a cell keeps what the map last knew of it after
-// the window has scrolled past. Frames and contacts only mark the region
+// the window has scrolled past. Beside its heights it keeps the heights the
+// terrain coefficients are computed from, smoothed as the map's parameters
+// say (coefficient_smoothing, height_smoothing.hpp: the 3 × 3 binomial mean
+// by default), always from the unsmoothed heights, so a cell is smoothed
+// once however often it is refreshed. Frames and contacts only mark the region
 // they changed; refresh() merges that region into the snapshot, so a refresh
 // costs the size of what changed, not of the area. The selector takes the
 // height, certainty and inferred grids of the snapshot directly (a
@@ -57,12 +61,25 @@ class OnlineTerrainMap {
   [[nodiscard]] const GridGeometry& area() const noexcept { return snapshot_.height.geometry(); }
   /// The scrolling map itself.
   [[nodiscard]] const ElevationMap& window() const noexcept { return map_; }
+  /// The heights to compute the terrain coefficients and descriptors from
+  /// (FootholdQuery::coefficient_map): height() smoothed as the parameters
+  /// say, height() itself without smoothing [m].
+  [[nodiscard]] const HeightGrid& coefficientHeight() const noexcept {
+    return smoothing() ? smoothed_ : snapshot_.height;
+  }
 
  private:
   void markChanged(const Eigen::AlignedBox2d& box);
+  [[nodiscard]] bool smoothing() const noexcept {
+    return map_.params().coefficient_smoothing != CoefficientSmoothing::kNone;
+  }
+  // The snapshot cells whose centres lie in `region`, grown by `margin` cells.
+  [[nodiscard]] CellBlock cellsOf(const Eigen::AlignedBox2d& region, int margin) const;
 
   ElevationMap map_;
   MapSnapshot snapshot_;
+  // The smoothed heights when the parameters ask for smoothing (else empty).
+  HeightGrid smoothed_;
   // Where the map changed since the last refresh, grown by the reach of the
   // CAS spatial pass; empty when nothing changed.
   Eigen::AlignedBox2d pending_;

@@ -41,6 +41,18 @@ struct FootholdQuery {
   const Grid<std::uint8_t>* inferred = nullptr;
   /// Optional reachability test; nullptr = every cell is reachable.
   const ReachabilityPredicate* reachable = nullptr;
+  /// Optional heights (same geometry as map) from which the decision-surface
+  /// planner (SurfacePlanner) computes its K1..K4: a sensor map smoothed
+  /// against its noise, which swamps K1 (OnlineTerrainMap::coefficientHeight,
+  /// docs/mapping.md); nullptr = map. Everything else reads map itself: the
+  /// foothold's height, the reachability and support tests, the heuristic's
+  /// geometry and the descriptor model's descriptors.
+  const HeightGrid* coefficient_map = nullptr;
+
+  /// coefficient_map, or map when there is none.
+  [[nodiscard]] const HeightGrid& coefficientMap() const noexcept {
+    return coefficient_map != nullptr ? *coefficient_map : map;
+  }
 };
 
 /// How planners that honour the map's certainty use it.

@@ -22,3 +22,6 @@ neighbourhood_radius: 1        # 1: 3x3 neighbourhood, 2: 5x5
 median_min_neighbours: 4       # measured neighbours needed to judge an artifact
 fill_min_neighbours: 5         # measured neighbours needed to fill an unknown cell
 fill_max_spread: 0.02          # ...and only when they agree within this height range [m] (.inf: always)
+
+# The heights the decision surfaces compute K1..K4 from while walking
+coefficient_smoothing: binomial3  # binomial3: 3x3 binomial mean where all 8 neighbours are known; none
