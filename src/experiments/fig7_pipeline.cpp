@@ -74,12 +74,13 @@ Fig7PipelineResult runFig7Pipeline(const Fig7PipelineOptions& options) {
   // 2. The four surfaces.
   const std::vector<CoefficientId> all_inputs{CoefficientId::kK1, CoefficientId::kK2,
                                               CoefficientId::kK3};
-  const SampleSet random_samples = loadSampleSet(result.samples_random, all_inputs);
-  const SampleSet primitive_samples = loadSampleSet(result.samples_primitives, all_inputs);
+  result.random_samples = loadSampleSet(result.samples_random, all_inputs);
+  result.primitive_samples = loadSampleSet(result.samples_primitives, all_inputs);
   createDirectories(options.out / "surfaces");
   for (const SurfaceVariant& variant : paperSurfaceVariants()) {
-    const SampleSet& samples =
-        variant.data == CollectionStrategy::kRandom ? random_samples : primitive_samples;
+    const SampleSet& samples = variant.data == CollectionStrategy::kRandom
+                                   ? result.random_samples
+                                   : result.primitive_samples;
     LearnedSurface learned = learnSurface(variant, samples, options.learning);
     if (learned.surface) learned.surface->save(options.out / "surfaces" / (variant.name + ".json"));
     result.surfaces.push_back(std::move(learned));

@@ -153,10 +153,8 @@ void drawSurfaceFigures(ReproductionRun& run, const Plotter& plot) {
                       plan.learning.fit.degree)});
   }
   if (run.truth.surfaces.size() > 2 && run.truth.surfaces[2].surface) {
-    const SampleSet primitive_samples = loadSampleSet(
-        run.truth.samples_primitives, {CoefficientId::kK1, CoefficientId::kK2, CoefficientId::kK3});
-    run.ambiguity =
-        experiments_detail::measureAmbiguity(primitive_samples, *run.truth.surfaces[2].surface);
+    run.ambiguity = experiments_detail::measureAmbiguity(run.truth.primitive_samples,
+                                                         *run.truth.surfaces[2].surface);
   }
   run.learning_curves =
       experiments_detail::learningCurves(plan, run.truth, out / "learning-curve.csv");

@@ -94,17 +94,13 @@ WindowFigure windowFigure(const ReproductionPlan& plan, const LearnedSurface& be
 std::vector<SurfaceLearningCurve> learningCurves(const ReproductionPlan& plan,
                                                  const Fig7PipelineResult& truth,
                                                  const std::filesystem::path& csv) {
-  const std::vector<CoefficientId> all_inputs{CoefficientId::kK1, CoefficientId::kK2,
-                                              CoefficientId::kK3};
-  std::map<CollectionStrategy, SampleSet> data;
-  data.emplace(CollectionStrategy::kRandom, loadSampleSet(truth.samples_random, all_inputs));
-  data.emplace(CollectionStrategy::kPrimitives,
-               loadSampleSet(truth.samples_primitives, all_inputs));
   const CrossValidationOptions cv;  // as learnSurface validates
   std::vector<SurfaceLearningCurve> curves;
   for (const LearnedSurface& s : truth.surfaces) {
     if (!s.surface) continue;
-    const SampleSet& samples = data.at(s.variant.data);
+    const SampleSet& samples = s.variant.data == CollectionStrategy::kRandom
+                                   ? truth.random_samples
+                                   : truth.primitive_samples;
     const std::size_t trials = countGroups(samples, cv.group_by);
     curves.push_back({s.variant.name, std::string(toString(s.variant.data)),
                       learningCurve(samples, s.variant.inputs, plan.learning.bins,

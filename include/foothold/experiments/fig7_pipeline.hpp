@@ -19,6 +19,7 @@
 #include "foothold/experiments/fig7_evaluation.hpp"
 #include "foothold/experiments/plot_tool.hpp"
 #include "foothold/harness/collection_protocol.hpp"
+#include "foothold/learning/sample_set.hpp"
 
 namespace foothold {
 
@@ -52,7 +53,10 @@ struct Fig7PipelineOptions {
 /// What the pipeline produced.
 struct Fig7PipelineResult {
   std::filesystem::path samples_random, samples_primitives;  ///< the files learned from
-  std::vector<LearnedSurface> surfaces;                      ///< paperSurfaceVariants() order
+  /// Those files as learned from (inputs K1, K2, K3), kept for the figures
+  /// and the learning curves so that no stage reads them again.
+  SampleSet random_samples, primitive_samples;
+  std::vector<LearnedSurface> surfaces;  ///< paperSurfaceVariants() order
   EvaluationResult evaluation;
   std::vector<std::string> problems;  ///< figures that could not be drawn, in words
   double collection_time = 0.0;       ///< wall time spent collecting [s]
