@@ -69,7 +69,8 @@ int run(const char* model_path) {
   // Decision: the learned slip model, scoring every cell of the window.
   auto scorer = std::make_shared<const SlipModel>(loadSlipModel(model_path));
   SlipModelPlanner selector(scorer);
-  // It computes the terrain descriptors from the map's smoothed heights.
+  // A decision surface would compute K1..K4 from the smoothed heights given
+  // last; the slip model, like every other planner, reads the map itself.
   PlannerFootholdSource footholds(model, selector, map.height(), &map.certainty(), &map.inferred(),
                                   &map.coefficientHeight());
 

@@ -53,9 +53,6 @@ void prepareSearch(const FootholdQuery& query, int window, SelectionWorkspace& w
     workspace.resize(window);
   }
   FeatureWindow& f = workspace.features;
-  if (!coefficient_heights.geometry().sameAs(query.map.geometry())) {
-    throw InputError("the coefficient heights' geometry differs from the elevation map's");
-  }
   computeWindowCoefficients(coefficient_heights, query.nominal_xy, query.foot_direction, f);
   if (&coefficient_heights == &query.map) return;
   // Only the coefficients read the smoothed heights: a foothold stands at the

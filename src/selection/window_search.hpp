@@ -20,8 +20,9 @@ void startSearch(const FootholdQuery& query, int window, SelectionWorkspace& wor
 /// startSearch() without clearing scores and labels, for a planner that
 /// writes every one of them.
 void prepareSearch(const FootholdQuery& query, int window, SelectionWorkspace& workspace);
-/// prepareSearch() with K1..K4 computed from `coefficient_heights` (query.map
-/// or query.coefficient_map); the window's heights stay query.map's.
+/// prepareSearch() with K1..K4 computed from `coefficient_heights`, which is
+/// query.map or query.coefficient_map (checkQuery checks its geometry); the
+/// window's heights stay query.map's.
 void prepareSearch(const FootholdQuery& query, int window, SelectionWorkspace& workspace,
                    const HeightGrid& coefficient_heights);
 

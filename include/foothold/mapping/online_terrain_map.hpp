@@ -61,7 +61,7 @@ class OnlineTerrainMap {
   [[nodiscard]] const GridGeometry& area() const noexcept { return snapshot_.height.geometry(); }
   /// The scrolling map itself.
   [[nodiscard]] const ElevationMap& window() const noexcept { return map_; }
-  /// The heights to compute the terrain coefficients and descriptors from
+  /// The heights a decision surface computes K1..K4 from
   /// (FootholdQuery::coefficient_map): height() smoothed as the parameters
   /// say, height() itself without smoothing [m].
   [[nodiscard]] const HeightGrid& coefficientHeight() const noexcept {
