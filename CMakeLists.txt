@@ -56,6 +56,9 @@ if(NOT FOOTHOLD_CORE_ONLY)
   find_package(ZLIB REQUIRED)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+  # The learning module grows boosted trees with it; the core alone only
+  # evaluates and loads them.
+  include(cmake/footholdXGBoost.cmake)
 endif()
 
 # foothold_add_module(NAME SOURCES... DEPENDS targets...) defines the library

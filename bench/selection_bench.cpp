@@ -204,6 +204,34 @@ void BM_SelectWindowDescriptorModel(benchmark::State& state) {
 }
 BENCHMARK(BM_SelectWindowDescriptorModel);
 
+// The descriptor selector with boosted trees of the `train --basis
+// boosted-trees` defaults (200 trees of depth 4) over the shipped model's
+// inputs, grown at start-up on synthetic rows: the trees' cost per window.
+void BM_SelectWindowBoostedTrees(benchmark::State& state) {
+  SlipDataset data;
+  for (std::string_view name : descriptorNames()) {
+    if (name != "certainty") data.input_names.emplace_back(name);
+  }
+  data.input_names.emplace_back("K3");
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (std::size_t r = 0; r < 5000; ++r) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < data.dims(); ++i) {
+      const double x = 0.02 * unit(rng);
+      data.inputs.push_back(x);
+      sum += (i % 3 == 0 ? x * x * 400.0 : x);
+    }
+    data.slip.push_back(sum + 0.05 * unit(rng));
+    data.source_rows.push_back(r);
+  }
+  SlipModelOptions options;
+  options.basis = SlipBasisKind::kBoostedTrees;
+  SlipModelPlanner planner(std::make_shared<const SlipModel>(SlipModel::fit(data, options)));
+  BM_SelectWindow(state, planner);
+}
+BENCHMARK(BM_SelectWindowBoostedTrees);
+
 void BM_SelectWindowHeuristic(benchmark::State& state) {
   HeuristicPlanner planner;
   BM_SelectWindow(state, planner);

@@ -45,6 +45,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/footholdConfigVersi
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/footholdConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/footholdConfigVersion.cmake
+              cmake/footholdXGBoost.cmake
         DESTINATION ${foothold_cmake_dir})
 
 # pkg-config: the libraries from the top layer down, so that a static link
@@ -58,7 +59,8 @@ endforeach()
 set(foothold_pc_requires "eigen3 yaml-cpp libpng")
 if(NOT FOOTHOLD_CORE_ONLY)
   string(APPEND foothold_pc_requires " ode fmt zlib")
-  string(APPEND foothold_pc_libs " -pthread")
+  # XGBoost has no pkg-config file: the learning module's library by name.
+  string(APPEND foothold_pc_libs " -lxgboost -pthread")
 endif()
 # The file finds its prefix from its own place, so an installed tree can move.
 file(RELATIVE_PATH foothold_pc_to_prefix "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")

@@ -469,15 +469,21 @@ void bindLearning(py::module_& m) {
           "fit",
           [](const py::object& samples, const std::vector<std::string>& inputs,
              const std::string& basis, int degree, int knots, bool interactions, double ridge,
-             bool clamp) {
+             bool clamp, int trees, int depth, double learning_rate) {
             SlipModelOptions options;
             if (basis == "hinge") {
               options.basis = SlipBasisKind::kHinge;
             } else if (basis == "polynomial") {
               options.basis = SlipBasisKind::kPolynomial;
+            } else if (basis == "boosted_trees") {
+              options.basis = SlipBasisKind::kBoostedTrees;
             } else {
-              throw InputError("basis: '" + basis + "' is not one of hinge, polynomial");
+              throw InputError("basis: '" + basis +
+                               "' is not one of hinge, polynomial, boosted_trees");
             }
+            options.trees.trees = trees;
+            options.trees.max_depth = depth;
+            options.trees.learning_rate = learning_rate;
             options.degree = degree;
             options.knots = knots;
             options.interactions = interactions;
@@ -499,10 +505,14 @@ void bindLearning(py::module_& m) {
           py::arg("degree") = SlipModelOptions{}.degree,
           py::arg("knots") = SlipModelOptions{}.knots, py::arg("interactions") = false,
           py::arg("ridge") = SlipModelOptions{}.ridge_lambda, py::arg("clamp") = true,
+          py::arg("trees") = TreeEnsembleOptions{}.trees,
+          py::arg("depth") = TreeEnsembleOptions{}.max_depth,
+          py::arg("learning_rate") = TreeEnsembleOptions{}.learning_rate,
           "Fits a model to every sample (a Samples or a sample CSV path) over `inputs` "
           "(K1..K4 or descriptive columns holding numbers); basis 'hinge' (knots per input, "
-          "optional pairwise interactions) or 'polynomial' (degree 1..3), ridge penalty "
-          "lambda. No validation: see `foothold train` for the search.")
+          "optional pairwise interactions) or 'polynomial' (degree 1..3) with ridge penalty "
+          "`ridge`, or 'boosted_trees' (`trees` trees of depth `depth`, shrinkage "
+          "`learning_rate`). No validation: see `foothold train` for the search.")
       .def(
           "save",
           [](const SlipModel& s, const py::object& path) { saveSlipModel(s, toPath(path)); },
@@ -518,19 +528,24 @@ void bindLearning(py::module_& m) {
                              [](const SlipModel& s) {
                                return py::make_tuple(s.trainingSlipMin(), s.trainingSlipMax());
                              })
-      .def_property_readonly(
-          "options",
-          [](const SlipModel& s) {
-            py::dict d;
-            d["description"] = describe(s.options());
-            d["basis"] = s.options().basis == SlipBasisKind::kHinge ? "hinge" : "polynomial";
-            d["degree"] = s.options().degree;
-            d["knots"] = s.options().knots;
-            d["interactions"] = s.options().interactions;
-            d["ridge"] = s.options().ridge_lambda;
-            d["clamp"] = s.options().clamp;
-            return d;
-          })
+      .def_property_readonly("options",
+                             [](const SlipModel& s) {
+                               py::dict d;
+                               d["description"] = describe(s.options());
+                               d["basis"] = s.options().basis == SlipBasisKind::kHinge ? "hinge"
+                                            : s.options().basis == SlipBasisKind::kPolynomial
+                                                ? "polynomial"
+                                                : "boosted_trees";
+                               d["trees"] = s.options().trees.trees;
+                               d["depth"] = s.options().trees.max_depth;
+                               d["learning_rate"] = s.options().trees.learning_rate;
+                               d["degree"] = s.options().degree;
+                               d["knots"] = s.options().knots;
+                               d["interactions"] = s.options().interactions;
+                               d["ridge"] = s.options().ridge_lambda;
+                               d["clamp"] = s.options().clamp;
+                               return d;
+                             })
       .def_property_readonly("validation",
                              [](const SlipModel& s) { return modelValidationDict(s.validation()); })
       .def_property_readonly("provenance", [](const SlipModel& s) {

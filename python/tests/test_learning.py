@@ -102,6 +102,19 @@ def test_slip_model_fits_round_trips_and_predicts_rows(tmp_path, samples):
     assert isinstance(foothold.load_model(tmp_path / "model.json"), foothold.SlipModel)
 
 
+def test_slip_model_of_boosted_trees_round_trips(tmp_path, samples):
+    model = foothold.SlipModel.fit(samples, ["K1", "K2"], basis="boosted_trees", trees=60, depth=3)
+    assert model.options["basis"] == "boosted_trees" and model.options["trees"] == 60
+    assert model.coefficients.size == 0
+    model.save(tmp_path / "trees.json")
+    back = foothold.load_model(tmp_path / "trees.json")
+    rows = samples.k[:50, :2]
+    np.testing.assert_array_equal(back.predict(rows), model.predict(rows))
+    np.testing.assert_allclose(model.predict(rows), true_slip(rows[:, 0], rows[:, 1]), atol=0.05)
+    with pytest.raises(foothold.InputError, match="boosted_trees"):
+        foothold.SlipModel.fit(samples, ["K1"], basis="forest")
+
+
 def test_learning_errors_raise_input_error(samples, tmp_path):
     with pytest.raises(foothold.InputError, match="K9"):
         foothold.learn(samples, "K1,K9")

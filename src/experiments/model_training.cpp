@@ -38,6 +38,62 @@ void say(std::ostream* log, const std::string& line) {
   if (log != nullptr) *log << line << '\n' << std::flush;
 }
 
+std::size_t familyTrials(const ModelTrainingOptions& o, const CollectionProtocol& protocol) {
+  const std::size_t per_family = o.quick ? 3 : 30;
+  return o.family_trials > 0 ? o.family_trials : per_family * protocol.families.families.size();
+}
+
+// Pools `files`, chooses the learner (or validates the given one), fits it
+// on everything and puts it and its counts into `result`.
+void learnFromFiles(const ModelTrainingOptions& o, const std::vector<std::filesystem::path>& files,
+                    const std::vector<std::string>& names, ModelTrainingResult& result) {
+  const auto t1 = Clock::now();
+  const SampleSet pooled = poolTrainingSamples(files, names, o.inputs);
+  const SlipDataset data = slipDatasetFromSamples(pooled, o.inputs);
+  result.samples = data.rows();
+  result.failures = 0;
+  const std::size_t failure_column = 1;
+  for (std::size_t row : data.source_rows) {
+    if (pooled.labels[row * pooled.label_names.size() + failure_column] != "none") {
+      ++result.failures;
+    }
+  }
+  const FoldAssignment folds = assignFolds(pooled, o.validation);
+  result.groups = folds.groups;
+  say(o.log, fmt::format("train: {} samples ({} failures, {} left out with an unknown input) "
+                         "from {} trials",
+                         result.samples, result.failures, data.dropped_non_finite, result.groups));
+  SlipModelOptions chosen;
+  SlipModelValidation validation;
+  if (o.model) {
+    chosen = *o.model;
+    const SlipModelCrossValidation cv = crossValidateSlipModel(pooled, data, chosen, o.validation);
+    validation.folds = o.validation.folds;
+    validation.group_by = o.validation.group_by;
+    validation.seed = o.validation.seed;
+    validation.quality = cv.quality;
+    validation.candidates = 1;
+    result.search.reset();
+  } else {
+    SlipModelSearch search = searchSlipModel(pooled, data, o.grid, o.validation);
+    chosen = search.candidates[search.best].options;
+    validation = search.validation;
+    result.search = std::move(search);
+  }
+  result.data_digest = fileDigest(files);
+  SlipModelProvenance provenance;
+  provenance.command = o.command;
+  provenance.data_digest = result.data_digest;
+  provenance.samples = result.samples;
+  provenance.groups = result.groups;
+  result.model = SlipModel::fit(data, chosen).withValidation(validation).withProvenance(provenance);
+  result.learning_time += secondsSince(t1);
+  say(o.log, fmt::format("train: {}: held-out r2 {:.3f}, rmse {:.4f}, Spearman {:.3f} (n {}, {} "
+                         "folds by trial)",
+                         describe(chosen), validation.quality.r2, validation.quality.rmse,
+                         validation.quality.spearman, validation.quality.n, validation.folds));
+}
+
 }  // namespace
 
 std::vector<std::string> defaultModelInputs() {
@@ -64,10 +120,10 @@ std::string fileDigest(const std::vector<std::filesystem::path>& files) {
 }
 
 SampleSet poolTrainingSamples(const std::vector<std::filesystem::path>& files,
-                              const std::vector<CollectionStrategy>& strategies,
+                              const std::vector<std::string>& sources,
                               const std::vector<std::string>& inputs) {
-  if (files.size() != strategies.size()) {
-    throw InputError("training: one strategy per sample file is needed");
+  if (files.size() != sources.size()) {
+    throw InputError("training: one source name per sample file is needed");
   }
   SampleSet pooled;
   pooled.label_names = {"group", "failure"};
@@ -89,7 +145,7 @@ SampleSet poolTrainingSamples(const std::vector<std::filesystem::path>& files,
       }
       columns.push_back(column);
     }
-    const std::string prefix = std::string(toString(strategies[f])) + ":";
+    const std::string prefix = sources[f] + ":";
     for (std::size_t s = 0; s < set.size(); ++s) {
       const std::string* row = set.labels.data() + s * width;
       pooled.samples.push_back(set.samples[s]);
@@ -106,6 +162,10 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
   if (o.out.empty()) throw InputError("train: no output file");
   if (o.sources.empty()) throw InputError("train: no data source");
   if (o.jobs < 0) throw InputError("train: jobs must be >= 0 (0 = one per core)");
+  if (o.policy_rounds < 0 || o.policy_rounds > kMaxPolicyRounds) {
+    throw InputError("train: policy rounds " + std::to_string(o.policy_rounds) +
+                     " is out of range (0.." + std::to_string(kMaxPolicyRounds) + ")");
+  }
   if (o.model) o.model->validate();
   o.validation.validate();
   const std::filesystem::path work =
@@ -114,69 +174,44 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
 
   ModelTrainingResult result;
   std::vector<std::filesystem::path> files;
+  std::vector<std::string> names;
   const auto t0 = Clock::now();
   for (CollectionStrategy strategy : o.sources) {
     CollectionProtocol protocol = defaultCollectionProtocol(strategy, o.quick);
     protocol.seed = o.seed;
-    if (strategy == CollectionStrategy::kFamilies) {
-      const std::size_t per_family = o.quick ? 3 : 30;
-      protocol.trials =
-          o.family_trials > 0 ? o.family_trials : per_family * protocol.families.families.size();
-    }
+    if (strategy == CollectionStrategy::kFamilies) protocol.trials = familyTrials(o, protocol);
     const std::filesystem::path path =
         work / ("samples-" + std::string(toString(strategy)) + ".csv");
     say(o.log, fmt::format("train: collecting {} ({} trials) into {}", toString(strategy),
                            protocol.trialCount(), path.string()));
     (void)collectOrReuse(protocol, path, o.jobs, o.progress, o.stop);
     files.push_back(path);
+    names.emplace_back(toString(strategy));
   }
   result.collection_time = secondsSince(t0);
-
-  const auto t1 = Clock::now();
-  const SampleSet pooled = poolTrainingSamples(files, o.sources, o.inputs);
-  const SlipDataset data = slipDatasetFromSamples(pooled, o.inputs);
-  result.samples = data.rows();
-  const std::size_t failure_column = 1;
-  for (std::size_t row : data.source_rows) {
-    if (pooled.labels[row * pooled.label_names.size() + failure_column] != "none") {
-      ++result.failures;
-    }
+  for (int round = 0;; ++round) {
+    learnFromFiles(o, files, names, result);
+    if (round == o.policy_rounds) break;
+    // The model just fitted walks fresh family scenes (the protocol's seed
+    // moved on by the round). Its own choices, pooled with everything
+    // before, show the next fit where the cells it preferred slip more than
+    // it predicted.
+    const auto t2 = Clock::now();
+    CollectionProtocol protocol = defaultCollectionProtocol(CollectionStrategy::kFamilies, o.quick);
+    protocol.seed = o.seed + static_cast<std::uint64_t>(round) + 1;
+    protocol.trials = familyTrials(o, protocol);
+    protocol.policy = std::make_shared<const SlipModel>(result.model);
+    const std::string name = "families-policy" + std::to_string(round + 1);
+    const std::filesystem::path path = work / ("samples-" + name + ".csv");
+    say(o.log, fmt::format("train: collecting {} with the model of round {} ({} trials) into {}",
+                           name, round, protocol.trialCount(), path.string()));
+    (void)collectOrReuse(protocol, path, o.jobs, o.progress, o.stop);
+    files.push_back(path);
+    names.push_back(name);
+    result.collection_time += secondsSince(t2);
   }
-  const FoldAssignment folds = assignFolds(pooled, o.validation);
-  result.groups = folds.groups;
-  say(o.log, fmt::format("train: {} samples ({} failures, {} left out with an unknown input) "
-                         "from {} trials",
-                         result.samples, result.failures, data.dropped_non_finite, result.groups));
-  SlipModelOptions chosen;
-  SlipModelValidation validation;
-  if (o.model) {
-    chosen = *o.model;
-    const SlipModelCrossValidation cv = crossValidateSlipModel(pooled, data, chosen, o.validation);
-    validation.folds = o.validation.folds;
-    validation.group_by = o.validation.group_by;
-    validation.seed = o.validation.seed;
-    validation.quality = cv.quality;
-    validation.candidates = 1;
-  } else {
-    SlipModelSearch search = searchSlipModel(pooled, data, defaultSlipModelGrid(), o.validation);
-    chosen = search.candidates[search.best].options;
-    validation = search.validation;
-    result.search = std::move(search);
-  }
-  result.data_digest = fileDigest(files);
-  SlipModelProvenance provenance;
-  provenance.command = o.command;
-  provenance.data_digest = result.data_digest;
-  provenance.samples = result.samples;
-  provenance.groups = result.groups;
-  result.model = SlipModel::fit(data, chosen).withValidation(validation).withProvenance(provenance);
-  result.learning_time = secondsSince(t1);
   saveSlipModel(result.model, o.out);
-  say(o.log, fmt::format("train: {}: held-out r2 {:.3f}, rmse {:.4f}, Spearman {:.3f} (n {}, {} "
-                         "folds by trial) -> {}",
-                         describe(chosen), validation.quality.r2, validation.quality.rmse,
-                         validation.quality.spearman, validation.quality.n, validation.folds,
-                         o.out.string()));
+  say(o.log, "train: -> " + o.out.string());
   return result;
 }
 

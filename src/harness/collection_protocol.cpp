@@ -1,10 +1,13 @@
 #include "foothold/harness/collection_protocol.hpp"
 
+#include <cinttypes>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "foothold/core/error.hpp"
+#include "foothold/core/fnv1a.hpp"
 
 #ifndef FOOTHOLD_VERSION
 #define FOOTHOLD_VERSION "unknown"
@@ -89,6 +92,8 @@ std::size_t CollectionProtocol::trialCount() const noexcept {
 
 void CollectionProtocol::validate() const {
   planner.validate();
+  require(!policy || strategy == CollectionStrategy::kFamilies,
+          "a policy model chooses the footholds of the families strategy only");
   require(trials <= 10'000'000, "trials " + std::to_string(trials) + " is more than 10^7");
   if (strategy == CollectionStrategy::kRandom) {
     random.rough.validate();
@@ -156,6 +161,14 @@ std::string protocolDescription(const CollectionProtocol& protocol) {
                    {{"enabled", protocol.planner.certainty.enabled},
                     {"min_certainty", protocol.planner.certainty.min_certainty},
                     {"exclude_inferred", protocol.planner.certainty.exclude_inferred}}}};
+  if (protocol.policy) {
+    // The model by the digest of its file text: another model, other samples.
+    Fnv1a64 hash;
+    hash.add(protocol.policy->toJson());
+    char digest[32];
+    std::snprintf(digest, sizeof digest, "fnv1a64:%016" PRIx64, hash.value());
+    j["planner"] = {{"kind", "learned"}, {"window", protocol.planner.window}, {"model", digest}};
+  }
   // The robot, gait and simulator are the built-in defaults.
   j["robot"] = "built-in";
   j["gait"] = "built-in";

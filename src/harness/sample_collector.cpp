@@ -122,6 +122,12 @@ WalkSetup baseSetup(const CollectionProtocol& protocol, double distance, std::ui
   setup.path = {PathSegment{PathSegment::Kind::kForward, distance}};
   setup.planner.kind = PlannerSpec::Kind::kRandom;
   setup.planner.random = protocol.planner;
+  if (protocol.policy) {
+    setup.planner.kind = PlannerSpec::Kind::kLearned;
+    setup.planner.model = protocol.policy;
+    setup.planner.selector.window = protocol.planner.window;
+    setup.planner.selector.certainty = protocol.planner.certainty;
+  }
   setup.seed = seed;
   setup.record_trajectory = false;
   return setup;

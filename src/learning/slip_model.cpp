@@ -299,6 +299,48 @@ std::vector<double> knotsOf(std::vector<double> z, int knots) {
   return out;
 }
 
+// The mean and scale of every input of `data` (mean and scale already sized
+// dims(), scale 1); returns which inputs are constant (their mean is their
+// value and their scale stays 1). InputError when one cannot be standardised.
+std::vector<char> standardise(const SlipDataset& data, std::vector<double>& mean_out,
+                              std::vector<double>& scale_out) {
+  const std::size_t n = data.rows();
+  const std::size_t d = data.dims();
+  std::vector<char> constant(d, 0);
+  for (std::size_t i = 0; i < d; ++i) {
+    double lo = data.inputs[i];
+    double hi = lo;
+    double sum = 0.0;
+    for (std::size_t r = 0; r < n; ++r) {
+      const double x = data.inputs[r * d + i];
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+      sum += x;
+    }
+    const double range = hi - lo;
+    if (range <= kAbsoluteFlatRange ||
+        range <= kRelativeFlatRange * std::max(std::abs(lo), std::abs(hi))) {
+      mean_out[i] = lo;
+      constant[i] = 1;
+      continue;
+    }
+    const double mean = sum / static_cast<double>(n);
+    double squares = 0.0;
+    for (std::size_t r = 0; r < n; ++r) {
+      const double e = data.inputs[r * d + i] - mean;
+      squares += e * e;
+    }
+    const double scale = std::sqrt(squares / static_cast<double>(n));
+    if (!std::isfinite(mean) || !(std::isfinite(scale) && scale > 0.0)) {
+      throw InputError("slip model input '" + data.input_names[i] +
+                       "': its values are too large to standardise");
+    }
+    mean_out[i] = mean;
+    scale_out[i] = scale;
+  }
+  return constant;
+}
+
 }  // namespace
 
 void SlipModelOptions::validate() const {
@@ -315,9 +357,12 @@ void SlipModelOptions::validate() const {
                          " is out of range (1.." + std::to_string(kMaxSlipModelKnots) + ")");
       }
       break;
+    case SlipBasisKind::kBoostedTrees:
+      trees.validate();
+      break;
     default:
       throw InputError("slip model basis kind " + std::to_string(static_cast<int>(basis)) +
-                       " is unknown (polynomial or hinge)");
+                       " is unknown (polynomial, hinge or boosted trees)");
   }
   if (!(std::isfinite(ridge_lambda) && ridge_lambda >= 0.0)) {
     throw InputError("slip model ridge_lambda " + formatNumber(ridge_lambda) +
@@ -326,6 +371,11 @@ void SlipModelOptions::validate() const {
 }
 
 std::string describe(const SlipModelOptions& options) {
+  if (options.basis == SlipBasisKind::kBoostedTrees) {
+    return "boosted trees, " + std::to_string(options.trees.trees) + " of depth " +
+           std::to_string(options.trees.max_depth) + ", learning rate " +
+           shortNumber(options.trees.learning_rate);
+  }
   const std::string lambda = ", lambda " + shortNumber(options.ridge_lambda);
   if (options.basis == SlipBasisKind::kPolynomial) {
     return "polynomial degree " + std::to_string(options.degree) + lambda;
@@ -458,38 +508,7 @@ std::vector<SlipModel> SlipModel::fitForLambdas(const SlipDataset& data,
   model.scale_.assign(d, 1.0);
   // A constant input is 0 in every training row, so its basis functions are
   // zero columns and get coefficient 0 (below).
-  std::vector<char> constant(d, 0);
-  for (std::size_t i = 0; i < d; ++i) {
-    double lo = data.inputs[i];
-    double hi = lo;
-    double sum = 0.0;
-    for (std::size_t r = 0; r < n; ++r) {
-      const double x = data.inputs[r * d + i];
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-      sum += x;
-    }
-    const double range = hi - lo;
-    if (range <= kAbsoluteFlatRange ||
-        range <= kRelativeFlatRange * std::max(std::abs(lo), std::abs(hi))) {
-      model.mean_[i] = lo;
-      constant[i] = 1;
-      continue;
-    }
-    const double mean = sum / static_cast<double>(n);
-    double squares = 0.0;
-    for (std::size_t r = 0; r < n; ++r) {
-      const double e = data.inputs[r * d + i] - mean;
-      squares += e * e;
-    }
-    const double scale = std::sqrt(squares / static_cast<double>(n));
-    if (!std::isfinite(mean) || !(std::isfinite(scale) && scale > 0.0)) {
-      throw InputError("slip model input '" + data.input_names[i] +
-                       "': its values are too large to standardise");
-    }
-    model.mean_[i] = mean;
-    model.scale_[i] = scale;
-  }
+  const std::vector<char> constant = standardise(data, model.mean_, model.scale_);
   const auto standardised = [&](std::size_t r, std::size_t i) {
     return constant[i] ? 0.0 : (data.inputs[r * d + i] - model.mean_[i]) / model.scale_[i];
   };
@@ -507,6 +526,20 @@ std::vector<SlipModel> SlipModel::fitForLambdas(const SlipDataset& data,
   const auto [lo, hi] = std::minmax_element(data.slip.begin(), data.slip.end());
   model.slip_min_ = *lo;
   model.slip_max_ = *hi;
+
+  if (options.basis == SlipBasisKind::kBoostedTrees) {
+    // λ is not the trees' penalty: one ensemble serves every λ asked for.
+    if (n < 2) {
+      throw InputError("too few samples for " + describe(options) + ": need at least 2, have " +
+                       std::to_string(n));
+    }
+    model.trees_ = std::make_shared<const TreeEnsemble>(
+        TreeEnsemble::grow(data.inputs, d, data.slip, options.trees));
+    std::vector<SlipModel> models(lambdas.size(), model);
+    for (std::size_t k = 0; k < lambdas.size(); ++k)
+      models[k].options_.ridge_lambda = lambdas[k];
+    return models;
+  }
 
   const std::size_t p = model.expectedBasisSize();
   if (n < p + 1) {
@@ -581,8 +614,14 @@ std::vector<SlipModel> SlipModel::fitForLambdas(const SlipDataset& data,
 }
 
 double SlipModel::predictRow(const double* x) const noexcept {
-  if (coefficients_.empty()) return kNaN;  // an empty model
+  if (names_.empty()) return kNaN;  // an empty model
   const std::size_t d = names_.size();
+  if (trees_) {
+    for (std::size_t i = 0; i < d; ++i) {
+      if (!std::isfinite(x[i])) return kNaN;
+    }
+    return clampedSlip(trees_->predict(x), options_.clamp, slip_min_, slip_max_);
+  }
   std::array<double, kMaxSlipModelInputs> z;
   for (std::size_t i = 0; i < d; ++i) {
     if (!std::isfinite(x[i])) return kNaN;
@@ -615,6 +654,10 @@ void SlipModel::predictColumns(std::span<const std::span<const double>> columns,
                                   std::to_string(out.size()) + " cells");
     }
   }
+  if (trees_) {
+    predictTreeColumns(columns, out);
+    return;
+  }
 #if FOOTHOLD_SLIP_GROUPS
   if (!coefficients_.empty() && cpuHasAvx2()) {
     const GroupModel m{{options_.basis, options_.degree, options_.interactions, d,
@@ -634,6 +677,34 @@ void SlipModel::predictColumns(std::span<const std::span<const double>> columns,
     for (std::size_t i = 0; i < d; ++i)
       x[i] = columns[i][c];
     out[c] = predictRow(x.data());
+  }
+}
+
+void SlipModel::predictTreeColumns(std::span<const std::span<const double>> columns,
+                                   std::span<double> out) const noexcept {
+  // Chunks of cells in single precision on the stack, as the trees compare.
+  constexpr std::size_t kChunk = 128;
+  const std::size_t d = names_.size();
+  std::array<std::array<float, kChunk>, kMaxSlipModelInputs> x;
+  std::array<const float*, kMaxSlipModelInputs> pointers;
+  std::array<float, kChunk> sums;
+  std::array<bool, kChunk> known;
+  for (std::size_t i = 0; i < d; ++i)
+    pointers[i] = x[i].data();
+  for (std::size_t first = 0; first < out.size(); first += kChunk) {
+    const std::size_t n = std::min(kChunk, out.size() - first);
+    known.fill(true);
+    for (std::size_t i = 0; i < d; ++i) {
+      for (std::size_t c = 0; c < n; ++c) {
+        const double v = columns[i][first + c];
+        known[c] = known[c] && std::isfinite(v);
+        x[i][c] = std::isfinite(v) ? static_cast<float>(v) : 0.0F;
+      }
+    }
+    trees_->predictColumns(pointers.data(), n, sums.data());
+    for (std::size_t c = 0; c < n; ++c) {
+      out[first + c] = known[c] ? clampedSlip(sums[c], options_.clamp, slip_min_, slip_max_) : kNaN;
+    }
   }
 }
 

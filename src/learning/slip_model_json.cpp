@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -84,6 +85,21 @@ class Node {
     }
     return v;
   }
+  /// An integer in lo..hi (which may be negative).
+  [[nodiscard]] std::int64_t integer(std::int64_t lo, std::int64_t hi) const {
+    if (!value_->is_number_integer()) fail("must be an integer");
+    if (value_->is_number_unsigned() &&
+        value_->get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) {
+      fail("is " + std::to_string(value_->get<std::uint64_t>()) + ", outside " +
+           std::to_string(lo) + ".." + std::to_string(hi));
+    }
+    const auto v = value_->get<std::int64_t>();
+    if (v < lo || v > hi) {
+      fail("is " + std::to_string(v) + ", outside " + std::to_string(lo) + ".." +
+           std::to_string(hi));
+    }
+    return v;
+  }
   [[nodiscard]] bool flag() const {
     if (!value_->is_boolean()) fail("must be true or false");
     return value_->get<bool>();
@@ -113,6 +129,12 @@ Json optionalNumber(double v) {
 }
 
 std::string descriptionOf(SlipBasisKind kind) {
+  if (kind == SlipBasisKind::kBoostedTrees) {
+    return "Predicted slip = basis.base_score + sum over basis.forest of the value of the leaf "
+           "reached, in single precision: at a node with feature f >= 0 go to left if "
+           "float(x_f) < value, else to right; a leaf has feature -1. The inputs are not "
+           "standardised. A prediction is clamped to prediction_clamp unless it is null.";
+  }
   const std::string common =
       "Predicted slip = sum_t coefficients[t] * b_t(z), z_i = (x_i - mean_i) / scale_i for the "
       "inputs in order (standardisation). ";
@@ -170,19 +192,92 @@ std::optional<SlipModelValidation> validationFromJson(const Node& node, const st
   return v;
 }
 
+// The trees of a "boosted_trees" basis, and their options into `t`.
+std::shared_ptr<const TreeEnsemble> treesFromJson(const Node& basis, std::size_t d,
+                                                  const std::string& source,
+                                                  TreeEnsembleOptions& t) {
+  t.trees = static_cast<int>(basis["trees"].count(1, kMaxTreeCount));
+  t.max_depth = static_cast<int>(basis["max_depth"].count(1, kMaxTreeDepth));
+  t.learning_rate = basis["learning_rate"].number();
+  t.min_child_weight = basis["min_child_weight"].number();
+  t.subsample = basis["subsample"].number();
+  t.column_sample = basis["column_sample"].number();
+  t.l2_penalty = basis["l2_penalty"].number();
+  t.seed = basis["seed"].count(0, std::numeric_limits<std::uint64_t>::max());
+  try {
+    t.validate();
+  } catch (const InputError& e) {
+    throw InputError(source + ": key 'basis': " + e.what());
+  }
+  const auto single = [](const Node& node) {
+    const double v = node.number();
+    if (std::abs(v) > std::numeric_limits<float>::max()) node.fail("is beyond a float");
+    return static_cast<float>(v);
+  };
+  const float base = single(basis["base_score"]);
+  const Node forest = basis["forest"];
+  const std::size_t count = forest.arraySize(static_cast<std::size_t>(t.trees));
+  std::vector<RegressionTree> trees(count);
+  constexpr std::int64_t kMaxNode = std::numeric_limits<std::int32_t>::max();
+  for (std::size_t k = 0; k < count; ++k) {
+    const Node tree = forest.at(k);
+    const std::size_t n = tree["feature"].arraySize();
+    RegressionTree& out = trees[k];
+    for (std::size_t i = 0; i < n; ++i) {
+      out.feature.push_back(static_cast<std::int32_t>(tree["feature"].at(i).integer(-1, kMaxNode)));
+    }
+    static_cast<void>(tree["value"].arraySize(n));
+    for (std::size_t i = 0; i < n; ++i)
+      out.value.push_back(single(tree["value"].at(i)));
+    for (const char* side : {"left", "right"}) {
+      const Node children = tree[side];
+      static_cast<void>(children.arraySize(n));
+      std::vector<std::int32_t>& to = side[0] == 'l' ? out.left : out.right;
+      for (std::size_t i = 0; i < n; ++i)
+        to.push_back(static_cast<std::int32_t>(children.at(i).integer(-1, kMaxNode)));
+    }
+  }
+  try {
+    return std::make_shared<const TreeEnsemble>(TreeEnsemble::fromTrees(d, base, std::move(trees)));
+  } catch (const InputError& e) {
+    throw InputError(source + ": key 'basis.forest': " + e.what());
+  }
+}
+
 }  // namespace
 
 std::string SlipModel::toJson() const {
-  if (coefficients_.empty()) {
+  if (names_.empty()) {
     throw InputError("slip model: an empty model (neither fitted nor loaded) has no file");
   }
   Json doc = Json::object();
   doc["kind"] = kSlipModelKind;
-  doc["format_version"] = kSlipModelFormatVersion;
+  doc["format_version"] = trees_ ? 2 : 1;
   doc["description"] = descriptionOf(options_.basis);
   doc["inputs"] = names_;
   Json basis = Json::object();
-  if (options_.basis == SlipBasisKind::kPolynomial) {
+  if (trees_) {
+    const TreeEnsembleOptions& t = options_.trees;
+    basis["kind"] = "boosted_trees";
+    basis["trees"] = t.trees;
+    basis["max_depth"] = t.max_depth;
+    basis["learning_rate"] = t.learning_rate;
+    basis["min_child_weight"] = t.min_child_weight;
+    basis["subsample"] = t.subsample;
+    basis["column_sample"] = t.column_sample;
+    basis["l2_penalty"] = t.l2_penalty;
+    basis["seed"] = t.seed;
+    basis["base_score"] = static_cast<double>(trees_->baseScore());
+    Json forest = Json::array();
+    for (const RegressionTree& tree : trees_->trees()) {
+      // A float widened to double prints in a form that reads back to the same float.
+      forest.push_back({{"feature", tree.feature},
+                        {"value", std::vector<double>(tree.value.begin(), tree.value.end())},
+                        {"left", tree.left},
+                        {"right", tree.right}});
+    }
+    basis["forest"] = std::move(forest);
+  } else if (options_.basis == SlipBasisKind::kPolynomial) {
     basis["kind"] = "polynomial";
     basis["degree"] = options_.degree;
   } else {
@@ -230,7 +325,7 @@ SlipModel SlipModel::fromJson(std::string_view text, const std::string& source) 
                      "to " +
                      std::to_string(kSlipModelFormatVersion));
   }
-  static_cast<void>(version.count(1, kSlipModelFormatVersion));
+  const auto format_version = version.count(1, kSlipModelFormatVersion);
   if (root["kind"].text() != kSlipModelKind) {
     root["kind"].fail("must be \"" + std::string(kSlipModelKind) + "\"");
   }
@@ -274,8 +369,12 @@ SlipModel SlipModel::fromJson(std::string_view text, const std::string& source) 
       model.knot_values_.insert(model.knot_values_.end(), k.begin(), k.end());
       model.knot_offsets_.push_back(model.knot_values_.size());
     }
+  } else if (basis_kind == "boosted_trees") {
+    if (format_version < 2) basis["kind"].fail("\"boosted_trees\" needs format_version 2");
+    model.options_.basis = SlipBasisKind::kBoostedTrees;
+    model.trees_ = treesFromJson(basis, d, source, model.options_.trees);
   } else {
-    basis["kind"].fail("must be \"hinge\" or \"polynomial\"");
+    basis["kind"].fail("must be \"hinge\", \"polynomial\" or \"boosted_trees\"");
   }
 
   const Node standardisation = root["standardisation"];
@@ -287,7 +386,7 @@ SlipModel SlipModel::fromJson(std::string_view text, const std::string& source) 
   const Node lambda = root["ridge_lambda"];
   model.options_.ridge_lambda = lambda.number();
   if (model.options_.ridge_lambda < 0.0) lambda.fail("must be >= 0");
-  model.coefficients_ = root["coefficients"].numbers(model.expectedBasisSize());
+  model.coefficients_ = root["coefficients"].numbers(model.trees_ ? 0 : model.expectedBasisSize());
 
   const Node training = root["training"];
   model.provenance_.command = training["command"].text();

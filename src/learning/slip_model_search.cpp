@@ -96,6 +96,13 @@ std::vector<SlipModelCrossValidation> crossValidateOnFolds(const SlipDataset& da
 bool sameBasis(const SlipModelOptions& a, const SlipModelOptions& b) noexcept {
   if (a.basis != b.basis || a.clamp != b.clamp) return false;
   if (a.basis == SlipBasisKind::kPolynomial) return a.degree == b.degree;
+  if (a.basis == SlipBasisKind::kBoostedTrees) {
+    const TreeEnsembleOptions& x = a.trees;
+    const TreeEnsembleOptions& y = b.trees;
+    return x.trees == y.trees && x.max_depth == y.max_depth && x.learning_rate == y.learning_rate &&
+           x.min_child_weight == y.min_child_weight && x.subsample == y.subsample &&
+           x.column_sample == y.column_sample && x.l2_penalty == y.l2_penalty && x.seed == y.seed;
+  }
   return a.knots == b.knots && a.interactions == b.interactions;
 }
 
@@ -145,6 +152,20 @@ std::vector<SlipModelOptions> defaultSlipModelGrid() {
     for (const double lambda : {1e-4, 1e-3, 1e-2, 1e-1, 1.0}) {
       SlipModelOptions o = base;
       o.ridge_lambda = lambda;
+      grid.push_back(o);
+    }
+  }
+  return grid;
+}
+
+std::vector<SlipModelOptions> boostedTreesGrid() {
+  std::vector<SlipModelOptions> grid;
+  for (const int depth : {3, 4, 6}) {
+    for (const int trees : {200, 400}) {
+      SlipModelOptions o;
+      o.basis = SlipBasisKind::kBoostedTrees;
+      o.trees.max_depth = depth;
+      o.trees.trees = trees;
       grid.push_back(o);
     }
   }

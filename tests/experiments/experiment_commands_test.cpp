@@ -112,6 +112,34 @@ TEST_F(ExperimentCommands, TrainWritesAValidatedModelThatWalks) {
   }
 }
 
+// Boosted trees and a round of on-policy collection on a tiny plan: the
+// second collection walks with the first model, the final model is fitted
+// on both and is a version-2 file of trees that walks as a planner.
+TEST_F(ExperimentCommands, TrainWithAPolicyRoundCollectsWithItsOwnModel) {
+  const fs::path model = dir_ / "trees.json";
+  const auto r = runCli("train --out " + model.string() +
+                        " --sources families --family-trials 4 --basis boosted-trees --trees 20 "
+                        "--depth 2 --folds 2 --policy-rounds 1 --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("families-policy1 with the model of round 0"), std::string::npos)
+      << r.output;
+  const fs::path policy_samples = dir_ / "trees.data" / "samples-families-policy1.csv";
+  ASSERT_TRUE(fs::exists(policy_samples));
+  const auto protocol = nlohmann::json::parse(readFile(policy_samples.string() + ".json"));
+  EXPECT_EQ(protocol.dump().find("\"learned\"") != std::string::npos, true) << protocol.dump();
+  const auto doc = nlohmann::json::parse(readFile(model));
+  EXPECT_EQ(doc["format_version"], 2);
+  EXPECT_EQ(doc["basis"]["kind"], "boosted_trees");
+  EXPECT_EQ(doc["basis"]["forest"].size(), 20U);
+  EXPECT_EQ(doc["training"]["groups"], 8);  // four trials of each collection
+  EXPECT_NE(doc["training"]["command"].get<std::string>().find("--policy-rounds 1"),
+            std::string::npos);
+
+  const auto walk = runCli("walk --kind rough --terrain-seed 3 --path 'forward 0.1' --planner " +
+                           model.string() + " --out " + (dir_ / "walk-trees").string());
+  ASSERT_EQ(walk.exit_code, 0) << walk.output;
+}
+
 // A decision surface reads its K1..K4 from the sensor map smoothed unless
 // the map config says none; the walk's summary names the setting, and it
 // changes the walk.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "foothold/core/error.hpp"
@@ -78,6 +79,42 @@ TEST(CollectionProtocol, DescriptionIdentifiesTheExperiment) {
   b = a;
   b.trials = 100;
   EXPECT_EQ(protocolDescription(a), protocolDescription(b));
+}
+
+// A policy model is part of the experiment: another model, other samples.
+TEST(CollectionProtocol, APolicyModelIsNamedByItsDigestAndOnlyForFamilies) {
+  SlipDataset data;
+  data.input_names = {"slope"};
+  for (int r = 0; r < 40; ++r) {
+    data.inputs.push_back(0.01 * r);
+    data.slip.push_back(0.1 + 0.002 * r);
+    data.source_rows.push_back(static_cast<std::size_t>(r));
+  }
+  SlipModelOptions hinge;
+  hinge.knots = 2;
+  const auto one = std::make_shared<const SlipModel>(SlipModel::fit(data, hinge));
+  hinge.ridge_lambda = 1.0;
+  const auto other = std::make_shared<const SlipModel>(SlipModel::fit(data, hinge));
+
+  CollectionProtocol random = defaultCollectionProtocol(CollectionStrategy::kFamilies);
+  CollectionProtocol a = random;
+  a.policy = one;
+  CollectionProtocol b = random;
+  b.policy = other;
+  EXPECT_NE(protocolDescription(random), protocolDescription(a));
+  EXPECT_NE(protocolDescription(a), protocolDescription(b));
+  CollectionProtocol a_again = random;
+  a_again.policy = std::make_shared<const SlipModel>(*one);
+  EXPECT_EQ(protocolDescription(a), protocolDescription(a_again));
+  const nlohmann::json j = nlohmann::json::parse(protocolDescription(a));
+  EXPECT_EQ(j.at("planner").at("kind"), "learned");
+  EXPECT_EQ(j.at("planner").at("model").get<std::string>().rfind("fnv1a64:", 0), 0U);
+  EXPECT_EQ(nlohmann::json::parse(protocolDescription(random)).at("planner").at("kind"), "random");
+  EXPECT_NO_THROW(a.validate());
+
+  CollectionProtocol primitives = defaultCollectionProtocol(CollectionStrategy::kPrimitives);
+  primitives.policy = one;
+  EXPECT_THROW(primitives.validate(), InputError);
 }
 
 }  // namespace

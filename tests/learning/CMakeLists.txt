@@ -4,4 +4,5 @@ foothold_add_test(learning
           learning_curve_test.cpp
           polynomial_basis_test.cpp prediction_quality_test.cpp ridge_fit_test.cpp
           sample_set_test.cpp slip_model_search_test.cpp slip_model_test.cpp coefficient_id_test.cpp
-  DEPENDS foothold::learning nlohmann_json::nlohmann_json)
+          tree_ensemble_test.cpp
+  DEPENDS foothold::learning nlohmann_json::nlohmann_json XGBoost::xgboost)

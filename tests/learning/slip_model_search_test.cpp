@@ -153,6 +153,15 @@ TEST(SlipModelSearch, DefaultGridIsTheDocumentedOne) {
   EXPECT_EQ(names[19], "hinge, 8 knots, lambda 1");
   EXPECT_EQ(names[23], "hinge, 4 knots with interactions, lambda 0.1");
   for (const SlipModelOptions& o : grid)
+    EXPECT_NE(o.basis, SlipBasisKind::kBoostedTrees);
+  std::vector<std::string> trees;
+  for (const SlipModelOptions& o : boostedTreesGrid())
+    trees.push_back(describe(o));
+  ASSERT_EQ(trees.size(), 6U);
+  EXPECT_EQ(trees[0], "boosted trees, 200 of depth 3, learning rate 0.05");
+  EXPECT_EQ(trees[3], "boosted trees, 400 of depth 4, learning rate 0.05");
+  EXPECT_EQ(trees[5], "boosted trees, 400 of depth 6, learning rate 0.05");
+  for (const SlipModelOptions& o : grid)
     EXPECT_NO_THROW(o.validate());
 }
 

@@ -593,6 +593,128 @@ TEST_F(SlipModelFile, SavesAtomicallyLoadsAndNamesItsKind) {
   EXPECT_THROW((void)SlipModel{}.toJson(), InputError);
 }
 
+SlipModelOptions boostedTrees(int trees, int depth, bool clamp = true) {
+  SlipModelOptions o;
+  o.basis = SlipBasisKind::kBoostedTrees;
+  o.trees.trees = trees;
+  o.trees.max_depth = depth;
+  o.clamp = clamp;
+  return o;
+}
+
+TEST(SlipModel, BoostedTreesFitAnInteractionThatHingesCannot) {
+  // Slip grows with the product of the inputs. An additive hinge basis
+  // misses (a − ½)(b − ½), whose rms is 1/12 on the unit square; trees of
+  // two levels split it out.
+  const std::vector<std::pair<double, double>> box = {{0.0, 1.0}, {0.0, 1.0}};
+  const auto corner = [](std::span<const double> x) { return 0.1 + x[0] * x[1]; };
+  const SlipDataset data = makeDataset(4000, {"a", "b"}, box, corner, 0.01);
+  SlipModelOptions o = boostedTrees(200, 2);
+  o.trees.column_sample = 1.0;  // 0.8 of two inputs would give each tree one
+  const SlipModel trees = SlipModel::fit(data, o);
+  const SlipModel additive = SlipModel::fit(data, hinge(8, 1e-6));
+  EXPECT_EQ(trees.coefficients().size(), 0U);
+  ASSERT_NE(trees.trees(), nullptr);
+  EXPECT_EQ(trees.basisSize(), trees.trees()->leafCount());
+  EXPECT_LT(errorOnGrid(trees, box, corner).rmse, 0.04);
+  EXPECT_GT(errorOnGrid(additive, box, corner).rmse, 0.07);
+  EXPECT_EQ(describe(trees.options()), "boosted trees, 200 of depth 2, learning rate 0.05");
+}
+
+TEST(SlipModel, BoostedTreesPredictNaNClampAndPredictColumnsAsPredict) {
+  const SlipDataset data = makeDataset(1500, {"a", "b"}, kBox2, quadratic, 0.02);
+  const SlipModel m = SlipModel::fit(data, boostedTrees(100, 3));
+  EXPECT_TRUE(std::isnan(m.predict(std::vector<double>{kNaN, 1.0})));
+  EXPECT_TRUE(std::isnan(m.predict(std::vector<double>{1.0})));
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> wide(-20.0, 20.0);
+  std::vector<double> a(300), b(300), out(300);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    a[i] = wide(rng);
+    b[i] = wide(rng);
+  }
+  a[5] = kNaN;  // an unknown cell, in the first chunk of cells
+  b[200] = kInf;
+  const std::vector<std::span<const double>> columns = {a, b};
+  m.predictColumns(columns, out);
+  EXPECT_TRUE(std::isnan(out[5]));
+  EXPECT_TRUE(std::isnan(out[200]));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double p = m.predict(std::vector<double>{a[i], b[i]});
+    if (std::isnan(p)) continue;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(p), std::bit_cast<std::uint64_t>(out[i]));
+    EXPECT_GE(p, m.trainingSlipMin());
+    EXPECT_LE(p, m.trainingSlipMax());
+  }
+}
+
+TEST_F(SlipModelFile, BoostedTreesRoundTripBitForBitInFormatVersionTwo) {
+  const SlipModel m = validatedModel(boostedTrees(40, 3));
+  const std::string text = m.toJson();
+  const nlohmann::json doc = nlohmann::json::parse(text);
+  EXPECT_EQ(doc["format_version"], 2);
+  EXPECT_EQ(doc["basis"]["kind"], "boosted_trees");
+  EXPECT_EQ(doc["basis"]["forest"].size(), 40U);
+  EXPECT_TRUE(doc["coefficients"].empty());
+  const SlipModel loaded = SlipModel::fromJson(text, "trees.json");
+  expectSamePredictions(m, loaded);
+  EXPECT_EQ(loaded.toJson(), text);
+  EXPECT_EQ(loaded.options().trees.max_depth, 3);
+  EXPECT_EQ(loaded.basisSize(), m.basisSize());
+  // A ridge model keeps the layout, and the version, of version 1.
+  EXPECT_EQ(nlohmann::json::parse(validatedModel(hinge(4, 0.01)).toJson())["format_version"], 1);
+}
+
+TEST_F(SlipModelFile, DefectsOfTheTreesAreClearErrors) {
+  const std::string text = validatedModel(boostedTrees(5, 2)).toJson();
+  const auto error = [&](const std::function<void(nlohmann::json&)>& edit) {
+    return loadError(edited(text, edit));
+  };
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["format_version"] = 1;
+            }).find("\"boosted_trees\" needs format_version 2"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["basis"]["forest"][0]["left"][0] = 0;
+            }).find("key 'basis.forest': boosted trees: tree 0, node 0: child 0"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["basis"]["forest"][1]["feature"][0] = 3;
+            }).find("feature 3 is not an input"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["basis"]["forest"][0]["feature"][0] = -2;
+            }).find("outside -1.."),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["basis"]["forest"][0]["value"][0] = 1e300;
+            }).find("is beyond a float"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["basis"]["forest"][0]["right"].erase(0);
+            }).find("'basis.forest[0].right' must have"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["basis"]["forest"].erase(0);
+            }).find("'basis.forest' must have 5 entries"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["basis"]["learning_rate"] = 2;
+            }).find("learning_rate 2 must be in (0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["basis"].erase("base_score");
+            }).find("missing key 'basis.base_score'"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["basis"]["forest"][0]["left"][0] = 1.5;
+            }).find("must be an integer"),
+            std::string::npos);
+  const std::size_t last = text.rfind('}');
+  for (std::size_t length = 0; length < last; length += 7)
+    (void)loadError(text.substr(0, length));
+}
+
 TEST_F(SlipModelFile, EveryTruncationIsAnError) {
   const std::string text = validatedModel(hinge(4, 0.01, true)).toJson();
   const std::size_t last = text.rfind('}');
@@ -625,10 +747,10 @@ TEST_F(SlipModelFile, WrongKindAndNewerVersionAreClearErrors) {
   surface.replace(surface.find("foothold.slip_model"), 19, "foothold.decision_surface");
   EXPECT_NE(loadError(surface).find("not a slip model"), std::string::npos);
   const std::string newer = edited(text, [](nlohmann::json& d) {
-    d["format_version"] = 2;
+    d["format_version"] = kSlipModelFormatVersion + 1;
     d.erase("coefficients");  // a newer file may have any layout
   });
-  EXPECT_NE(loadError(newer).find("format_version 2 was written by a newer foothold"),
+  EXPECT_NE(loadError(newer).find("format_version 3 was written by a newer foothold"),
             std::string::npos);
   EXPECT_NE(loadError(edited(text, [](nlohmann::json& d) { d["format_version"] = 0; }))
                 .find("format_version"),

@@ -27,12 +27,17 @@ struct TrainOptions {
   int jobs = 0;
   bool quick = false;
   std::size_t family_trials = 0;
+  int policy_rounds = 0;
   std::string sources = "families";
   std::string basis;
+  std::string learners = "ridge";
   int degree = 2;
   int knots = 6;
   bool interactions = false;
   double lambda = 1e-2;
+  int trees = 200;
+  int depth = 4;
+  double learning_rate = 0.05;
   int folds = 5;
   std::uint64_t cv_seed = 1;
 };
@@ -44,7 +49,12 @@ std::string commandLine(const TrainOptions& o) {
       o.out, o.seed, o.sources, o.folds, o.cv_seed);
   if (o.quick) line += " --quick";
   if (o.family_trials > 0) line += fmt::format(" --family-trials {}", o.family_trials);
-  if (!o.basis.empty()) {
+  if (o.policy_rounds > 0) line += fmt::format(" --policy-rounds {}", o.policy_rounds);
+  if (o.basis.empty() && o.learners != "ridge") line += " --learners " + o.learners;
+  if (o.basis == "boosted-trees") {
+    line += fmt::format(" --basis {} --trees {} --depth {} --learning-rate {}", o.basis, o.trees,
+                        o.depth, o.learning_rate);
+  } else if (!o.basis.empty()) {
     line += fmt::format(" --basis {} --degree {} --knots {} --lambda {}{}", o.basis, o.degree,
                         o.knots, o.lambda, o.interactions ? " --interactions" : "");
   }
@@ -59,14 +69,26 @@ void runTrain(const TrainOptions& o) {
   options.jobs = o.jobs;
   options.quick = o.quick;
   options.family_trials = o.family_trials;
+  options.policy_rounds = o.policy_rounds;
   options.sources.clear();
   std::stringstream in(o.sources);
   std::string item;
   while (std::getline(in, item, ','))
     options.sources.push_back(parseCollectionStrategy(item));
+  options.grid.clear();
+  if (o.learners != "boosted-trees") options.grid = defaultSlipModelGrid();
+  if (o.learners != "ridge") {
+    for (const SlipModelOptions& candidate : boostedTreesGrid())
+      options.grid.push_back(candidate);
+  }
   if (!o.basis.empty()) {
     SlipModelOptions model;
-    model.basis = o.basis == "polynomial" ? SlipBasisKind::kPolynomial : SlipBasisKind::kHinge;
+    model.basis = o.basis == "polynomial"      ? SlipBasisKind::kPolynomial
+                  : o.basis == "boosted-trees" ? SlipBasisKind::kBoostedTrees
+                                               : SlipBasisKind::kHinge;
+    model.trees.trees = o.trees;
+    model.trees.max_depth = o.depth;
+    model.trees.learning_rate = o.learning_rate;
     model.degree = o.degree;
     model.knots = o.knots;
     model.interactions = o.interactions;
@@ -95,8 +117,8 @@ void addTrainCommand(CLI::App& app) {
       "Train the learned planner's slip model from simulation alone: collect slip samples with "
       "random footholds on fresh scenes of every terrain family (failures labelled; with "
       "--sources also the paper's random-terrain and primitive strategies), choose the "
-      "learner's basis and ridge "
-      "penalty by cross-validation on held-out trials (unless --basis is given), fit on all of "
+      "learner (a ridge basis or boosted trees) and its settings "
+      "by cross-validation on held-out trials (unless --basis is given), fit on all of "
       "it and write OUT with its validation, its command and the digest of its data. Complete "
       "collections in the work directory are reused; an interrupted one resumes. Use the model "
       "with --planner OUT, or as the default of --planner learned through $FOOTHOLD_MODEL. See "
@@ -112,12 +134,18 @@ void addTrainCommand(CLI::App& app) {
   sub->add_option("--family-trials", options->family_trials,
                   "Trials of the families collection (default 30 per family, 300).")
       ->check(atLeast(1));
+  sub->add_option("--policy-rounds", options->policy_rounds,
+                  "Rounds of on-policy collection: each walks the families collection again "
+                  "with the model just fitted choosing the footholds, then fits again on "
+                  "everything (default 0).")
+      ->check(CLI::Range(0, kMaxPolicyRounds));
   sub->add_option("--sources", options->sources,
                   "Collections pooled, comma-separated from families, random, primitives "
                   "(default families).");
-  CLI::Option* basis = sub->add_option("--basis", options->basis,
-                                       "Fix the learner instead of searching: hinge or polynomial.")
-                           ->check(CLI::IsMember({"hinge", "polynomial"}));
+  CLI::Option* basis =
+      sub->add_option("--basis", options->basis,
+                      "Fix the learner instead of searching: hinge, polynomial or boosted-trees.")
+          ->check(CLI::IsMember({"hinge", "polynomial", "boosted-trees"}));
   // Without --basis the search chooses these: giving one is a mistake, not a
   // setting to ignore.
   sub->add_option("--degree", options->degree, "With --basis polynomial: degree 1..3 (default 2).")
@@ -127,8 +155,23 @@ void addTrainCommand(CLI::App& app) {
   sub->add_flag("--interactions", options->interactions,
                 "With --basis hinge: add the pairwise products of the inputs.")
       ->needs(basis);
-  sub->add_option("--lambda", options->lambda, "With --basis: ridge penalty (default 0.01).")
+  sub->add_option("--lambda", options->lambda,
+                  "With --basis hinge or polynomial: ridge penalty (default 0.01).")
       ->needs(basis);
+  sub->add_option("--trees", options->trees,
+                  "With --basis boosted-trees: boosting rounds (default 200).")
+      ->needs(basis);
+  sub->add_option("--depth", options->depth,
+                  "With --basis boosted-trees: depth of each tree (default 4).")
+      ->needs(basis);
+  sub->add_option("--learning-rate", options->learning_rate,
+                  "With --basis boosted-trees: shrinkage of each tree (default 0.05).")
+      ->needs(basis);
+  sub->add_option("--learners", options->learners,
+                  "Without --basis, the candidates the search chooses among: ridge (the "
+                  "polynomial and hinge bases, default), boosted-trees or all.")
+      ->check(CLI::IsMember({"ridge", "boosted-trees", "all"}))
+      ->excludes(basis);
   sub->add_option("--folds", options->folds,
                   "Cross-validation folds, by trial (default 5; at least 2).");
   sub->add_option("--cv-seed", options->cv_seed, "Seed of the fold assignment (default 1).");

@@ -33,6 +33,9 @@ namespace foothold {
 /// then K3 (the touch-down angle, which no descriptor carries).
 [[nodiscard]] std::vector<std::string> defaultModelInputs();
 
+/// Largest number of on-policy rounds of a training.
+inline constexpr int kMaxPolicyRounds = 10;
+
 /// What to train.
 struct ModelTrainingOptions {
   std::filesystem::path out;       ///< the model file (JSON)
@@ -44,10 +47,17 @@ struct ModelTrainingOptions {
   std::vector<CollectionStrategy> sources{
       CollectionStrategy::kFamilies, CollectionStrategy::kRandom, CollectionStrategy::kPrimitives};
   std::size_t family_trials = 0;  ///< 0 = the protocol's default
+  /// Rounds of on-policy collection after the first fit: in round r the
+  /// model of round r − 1 chooses the footholds of a families collection of
+  /// seed + r (the same number of trials), and the model is fitted again on
+  /// everything collected. 0..kMaxPolicyRounds.
+  int policy_rounds = 0;
   std::vector<std::string> inputs = defaultModelInputs();
-  /// The learner's settings; empty = chosen by cross-validation over
-  /// defaultSlipModelGrid().
+  /// The learner's settings; empty = chosen by cross-validation over `grid`.
   std::optional<SlipModelOptions> model;
+  /// The candidates searched when `model` is empty: the ridge learners by
+  /// default (the boosted trees validate better but walk worse, docs/learning.md).
+  std::vector<SlipModelOptions> grid = defaultSlipModelGrid();
   CrossValidationOptions validation{.folds = 5, .group_by = "group", .seed = 1};
   std::string command;               ///< recorded in the file
   std::ostream* log = nullptr;       ///< stage lines (nullptr: quiet)
@@ -71,12 +81,12 @@ struct ModelTrainingResult {
 /// options, a collection stopped early (resumable) or a fit that fails.
 [[nodiscard]] ModelTrainingResult trainSlipModel(const ModelTrainingOptions& options);
 
-/// The pooled training set of sample files collected by `strategies` (one
-/// each, same order): columns `group` ("<strategy>:<trial>"), `failure`
-/// ("none" where the file has no such column) and `inputs`. InputError on a
-/// missing column.
+/// The pooled training set of sample files, each named by its source (one
+/// name each, same order, e.g. "families" or "families-policy1"): columns
+/// `group` ("<source>:<trial>"), `failure` ("none" where the file has no
+/// such column) and `inputs`. InputError on a missing column.
 [[nodiscard]] SampleSet poolTrainingSamples(const std::vector<std::filesystem::path>& files,
-                                            const std::vector<CollectionStrategy>& strategies,
+                                            const std::vector<std::string>& sources,
                                             const std::vector<std::string>& inputs);
 
 /// FNV-1a (64 bit) over the bytes of `files` in order, as 16 hex digits.

@@ -34,10 +34,12 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "foothold/learning/slip_model.hpp"
 #include "foothold/selection/baseline_planners.hpp"
 #include "foothold/terrain/ground_primitive.hpp"
 #include "foothold/terrain/rough_terrain.hpp"
@@ -132,6 +134,12 @@ struct CollectionProtocol {
   FamilyStrategyParams families;
   /// The random planner's window and certainty tests (default 15 × 15).
   RandomPlannerParams planner;
+  /// Families strategy: the slip model that chooses the footholds instead of
+  /// the random planner (the learned planner with its default parameters and
+  /// the random planner's window), so that a model's own choices are
+  /// measured and a model trained again on them learns where it was wrong
+  /// (`foothold train --policy-rounds`); nullptr: the random planner.
+  std::shared_ptr<const SlipModel> policy;
 
   /// Trials the protocol runs (resolves trials = 0).
   [[nodiscard]] std::size_t trialCount() const noexcept;

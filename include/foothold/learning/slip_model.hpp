@@ -1,4 +1,5 @@
-// The slip model: predicted slip as a ridge regression over a basis of named inputs.
+// The slip model: predicted slip as a ridge regression over a basis of named
+// inputs, or as a sum of boosted regression trees.
 //
 // A decision surface (decision_surface.hpp) is a polynomial in some of the
 // terrain coefficients K1..K4, fitted to bin means. A slip model is the
@@ -15,6 +16,9 @@
 // coefficients solve the normal equations (XᵀX + λ·n·D) β = Xᵀy with an LDLT
 // factorisation, D the identity without the intercept; XᵀX is accumulated
 // block by block, so a fit of 100 000 rows never holds the n × p design.
+// Or slip is a sum of regression trees grown by gradient boosting over the
+// raw inputs (kBoostedTrees, tree_ensemble.hpp), which models the
+// interactions of inputs that an additive basis cannot.
 //
 // A SlipModel is immutable once fitted or loaded and safe to share between
 // threads; prediction allocates nothing. It saves to and loads from a
@@ -25,6 +29,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -33,13 +38,15 @@
 
 #include "foothold/learning/prediction_quality.hpp"
 #include "foothold/learning/sample_set.hpp"
+#include "foothold/learning/tree_ensemble.hpp"
 
 namespace foothold {
 
 /// The "kind" of a slip model file.
 inline constexpr std::string_view kSlipModelKind = "foothold.slip_model";
-/// JSON format version written by toJson(); fromJson() reads versions 1..this.
-inline constexpr int kSlipModelFormatVersion = 1;
+/// JSON format version: fromJson() reads versions 1..this; toJson() writes 1
+/// for a ridge model (the layout of version 1) and 2 for boosted trees.
+inline constexpr int kSlipModelFormatVersion = 2;
 /// Largest number of inputs of a slip model.
 inline constexpr std::size_t kMaxSlipModelInputs = 64;
 /// Largest polynomial degree and largest number of hinge knots per input.
@@ -75,8 +82,8 @@ struct SlipDataset {
 [[nodiscard]] SlipDataset slipDatasetFromSamples(const SampleSet& samples,
                                                  const std::vector<std::string>& input_names);
 
-/// The family of basis functions.
-enum class SlipBasisKind { kPolynomial, kHinge };
+/// The family of basis functions, or the trees.
+enum class SlipBasisKind { kPolynomial, kHinge, kBoostedTrees };
 
 /// How a slip model is fitted.
 struct SlipModelOptions {
@@ -90,8 +97,11 @@ struct SlipModelOptions {
   int knots = 6;
   /// kHinge: add the products z_a·z_b of every pair of inputs (a < b).
   bool interactions = false;
-  /// λ ≥ 0, finite: penalty λ·n·‖β‖² on every coefficient but the intercept.
+  /// λ ≥ 0, finite: penalty λ·n·‖β‖² on every coefficient but the intercept
+  /// (not used by kBoostedTrees, whose penalty is trees.l2_penalty).
   double ridge_lambda = 1e-2;
+  /// kBoostedTrees: how the trees are grown.
+  TreeEnsembleOptions trees;
   /// Clamp predictions to [min, max] of the training slip.
   bool clamp = true;
 
@@ -100,7 +110,8 @@ struct SlipModelOptions {
 };
 
 /// "hinge, 6 knots, lambda 0.01", "hinge, 4 knots with interactions, lambda
-/// 0.1", "polynomial degree 2, lambda 0.001".
+/// 0.1", "polynomial degree 2, lambda 0.001", "boosted trees, 200 of depth 4,
+/// learning rate 0.05".
 [[nodiscard]] std::string describe(const SlipModelOptions& options);
 
 /// Pooled held-out quality of a slip model's options (slip_model_search.hpp).
@@ -150,9 +161,15 @@ class SlipModel {
 
   [[nodiscard]] const std::vector<std::string>& inputNames() const noexcept { return names_; }
   [[nodiscard]] const SlipModelOptions& options() const noexcept { return options_; }
-  /// Number of basis functions (coefficients), the intercept included.
-  [[nodiscard]] std::size_t basisSize() const noexcept { return coefficients_.size(); }
-  /// Coefficients in basis order (docs/learning.md, "Slip models").
+  /// Number of basis functions (coefficients), the intercept included; for
+  /// boosted trees the number of leaves (the fitted values).
+  [[nodiscard]] std::size_t basisSize() const noexcept {
+    return trees_ ? trees_->leafCount() : coefficients_.size();
+  }
+  /// kBoostedTrees: the trees (nullptr for a ridge model). Their inputs are
+  /// the raw values, not standardised.
+  [[nodiscard]] const TreeEnsemble* trees() const noexcept { return trees_.get(); }
+  /// Coefficients in basis order (docs/learning.md, "Slip models"); empty for boosted trees.
   [[nodiscard]] std::span<const double> coefficients() const noexcept { return coefficients_; }
   /// Mean and scale of each input (inputNames() order): z = (x − mean) / scale.
   [[nodiscard]] std::span<const double> inputMeans() const noexcept { return mean_; }
@@ -195,6 +212,9 @@ class SlipModel {
   [[nodiscard]] std::size_t expectedBasisSize() const noexcept;
   // predict() of dims() values known to be there.
   [[nodiscard]] double predictRow(const double* x) const noexcept;
+  // predictColumns() of boosted trees (sizes checked).
+  void predictTreeColumns(std::span<const std::span<const double>> columns,
+                          std::span<double> out) const noexcept;
 
   std::vector<std::string> names_;
   SlipModelOptions options_;
@@ -203,6 +223,7 @@ class SlipModel {
   std::vector<double> knot_values_;        // kHinge: every input's knots, concatenated
   std::vector<std::size_t> knot_offsets_;  // kHinge: input i's knots at [i], [i + 1])
   std::vector<double> coefficients_;
+  std::shared_ptr<const TreeEnsemble> trees_;  // kBoostedTrees; shared by copies
   double slip_min_ = 0.0;
   double slip_max_ = 0.0;
   std::optional<SlipModelValidation> validation_;

@@ -65,8 +65,12 @@ inline constexpr double kSlipModelR2Tie = 1e-3;
 
 /// Polynomial degree 1 and 2, hinge with 4 and 8 knots without interactions
 /// and 4 knots with, each with λ in {1e-4, 1e-3, 1e-2, 1e-1, 1} (25 options,
-/// λ fastest).
+/// λ fastest): the ridge learners.
 [[nodiscard]] std::vector<SlipModelOptions> defaultSlipModelGrid();
+
+/// Boosted trees of depth 3, 4 and 6 with 200 and 400 trees each, the other
+/// tree options at their defaults (6 options, trees fastest).
+[[nodiscard]] std::vector<SlipModelOptions> boostedTreesGrid();
 
 /// Index of the chosen one of `candidates`: the highest r² of the validated
 /// ones with a defined r²; among those within kSlipModelR2Tie of it the
