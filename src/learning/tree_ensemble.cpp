@@ -87,7 +87,7 @@ TreeEnsemble TreeEnsemble::fromTrees(std::size_t dims, float base_score,
     const auto base = static_cast<std::int32_t>(out.flat_feature_.size());
     out.root_.push_back(base);
     const std::size_t n = tree.nodeCount();
-    // Depth of every node; children come after their parent.
+    // Depth of every node; children come after their parents.
     std::vector<std::int32_t> depth(n, 0);
     std::int32_t deepest = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -101,8 +101,12 @@ TreeEnsemble TreeEnsemble::fromTrees(std::size_t dims, float base_score,
         out.flat_feature_.push_back(tree.feature[i]);
         out.flat_left_.push_back(base + tree.left[i]);
         out.flat_right_.push_back(base + tree.right[i]);
-        depth[static_cast<std::size_t>(tree.left[i])] = depth[i] + 1;
-        depth[static_cast<std::size_t>(tree.right[i])] = depth[i] + 1;
+        // A node may have more than one parent: its depth is the longest
+        // path to it, so that depth_ steps reach a leaf along every path.
+        for (const std::int32_t child : {tree.left[i], tree.right[i]}) {
+          std::int32_t& d = depth[static_cast<std::size_t>(child)];
+          d = std::max(d, depth[i] + 1);
+        }
       }
       out.flat_value_.push_back(tree.value[i]);
     }

@@ -191,6 +191,36 @@ TEST(TreeEnsemble, FromTreesPredictsTheSumOfTheLeaves) {
   EXPECT_EQ(e.leafCount(), 4U);
 }
 
+// A file may share a node between two parents; predictColumns walks every
+// path to its leaf as predict() does.
+TEST(TreeEnsemble, PredictColumnsFollowsASharedNodeAsPredictDoes) {
+  // Node 5 is a child of nodes 1 and 3 (depth 1) and of node 2 (depth 2), a
+  // lower index than node 3: its depth is 3, and the path 0-1-2-5-6 takes
+  // four steps.
+  const RegressionTree shared{{0, 1, 0, 1, -1, 0, -1, -1},
+                              {0.5F, 0.5F, 0.25F, 0.5F, 9.0F, 0.75F, -1.0F, 2.0F},
+                              {1, 2, 4, 5, -1, 6, -1, -1},
+                              {3, 5, 5, 7, -1, 7, -1, -1}};
+  const TreeEnsemble e = TreeEnsemble::fromTrees(2, 0.0F, {shared});
+  std::vector<float> a, b;
+  std::vector<double> rows;
+  for (const float x0 : {0.1F, 0.3F, 0.6F, 0.9F}) {
+    for (const float x1 : {0.2F, 0.7F}) {
+      a.push_back(x0);
+      b.push_back(x1);
+      rows.insert(rows.end(), {x0, x1});
+    }
+  }
+  const float* columns[2] = {a.data(), b.data()};
+  std::vector<float> sums(a.size());
+  e.predictColumns(columns, a.size(), sums.data());
+  for (std::size_t c = 0; c < a.size(); ++c)
+    EXPECT_EQ(sums[c], static_cast<float>(e.predict(&rows[2 * c]))) << c;
+  const double longest[2] = {0.3, 0.2};  // 0, 1, 2, 5, 6
+  EXPECT_EQ(e.predict(longest), -1.0);
+  EXPECT_EQ(sums[2], -1.0F);
+}
+
 TEST(TreeEnsemble, MalformedTreesAreRefusedByName) {
   const auto refused = [](std::vector<RegressionTree> trees, const std::string& expected) {
     const std::string message =
