@@ -548,6 +548,21 @@ void bindLearning(py::module_& m) {
                              })
       .def_property_readonly("validation",
                              [](const SlipModel& s) { return modelValidationDict(s.validation()); })
+      .def_property_readonly(
+          "selection",
+          [](const SlipModel& s) -> py::object {
+            if (!s.selection()) return py::none();
+            const SlipModelSelection& r = *s.selection();
+            py::dict d;
+            d["k"] = r.k;
+            d["candidates"] = r.candidates;
+            d["scores"] = r.scores;
+            d["walks"] = r.walks;
+            d["seed"] = r.seed;
+            return d;
+          },
+          "How the weight k of K4 was chosen by walking in training (k, candidates, scores, "
+          "walks, seed), or None; a Selector of the model uses k unless given another.")
       .def_property_readonly("provenance", [](const SlipModel& s) {
         py::dict d;
         d["command"] = s.provenance().command;

@@ -101,6 +101,7 @@ PlannerSpec plannerSpec(const py::object& planner) {
   if (py::isinstance<SlipModel>(planner)) {
     spec.kind = PlannerSpec::Kind::kLearned;
     spec.model = planner.cast<std::shared_ptr<SlipModel>>();
+    applyModelSelection(spec);
     return spec;
   }
   return parsePlannerSpec(toPath(planner));

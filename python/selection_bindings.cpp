@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -114,16 +115,17 @@ LearnedPlannerParams selectorParams(int window, double k, double q_max, const Ce
   return p;
 }
 
-std::unique_ptr<FootholdPlanner> makePlanner(const py::object& planner, int window, double k,
-                                             double q_max, const CertaintyParams& certainty,
-                                             std::uint64_t seed) {
+std::unique_ptr<FootholdPlanner> makePlanner(const py::object& planner, int window,
+                                             std::optional<double> k, double q_max,
+                                             const CertaintyParams& certainty, std::uint64_t seed) {
   PlannerSpec spec = plannerSpec(planner);
   spec.nominal_window = window;
   spec.random.window = window;
   spec.random.certainty = certainty;
   spec.heuristic.window = window;
   spec.heuristic.certainty = certainty;
-  spec.selector = selectorParams(window, k, q_max, certainty);
+  // Without k, the model's own (chosen by walking when it was trained), else 8.
+  spec.selector = selectorParams(window, k.value_or(spec.selector.k), q_max, certainty);
   return foothold::makePlanner(spec, seed);
 }
 
@@ -292,7 +294,7 @@ void bindSelection(py::module_& m) {
                        "A foothold planner and its reusable workspace: Q = P + k K4 over the W x W "
                        "window around the nominal foothold for the learned planners, or a "
                        "baseline (docs/selection.md). One Selector serves one caller at a time.")
-      .def(py::init([](const py::object& planner, int window, double k, double q_max,
+      .def(py::init([](const py::object& planner, int window, std::optional<double> k, double q_max,
                        double min_certainty, bool use_certainty, bool exclude_inferred,
                        std::uint64_t seed) {
              CertaintyParams certainty;
@@ -305,14 +307,15 @@ void bindSelection(py::module_& m) {
              return s;
            }),
            py::arg("planner") = "learned", py::kw_only(), py::arg("window") = defaults.window,
-           py::arg("k") = defaults.k, py::arg("q_max") = defaults.q_max,
+           py::arg("k") = py::none(), py::arg("q_max") = defaults.q_max,
            py::arg("min_certainty") = defaults.certainty.min_certainty,
            py::arg("use_certainty") = defaults.certainty.enabled,
            py::arg("exclude_inferred") = defaults.certainty.exclude_inferred, py::arg("seed") = 1,
            "planner: 'nominal', 'random', 'heuristic', 'learned' (the shipped model: "
            "$FOOTHOLD_MODEL or models/learned.json), the path of a decision-surface or "
            "slip-model .json file, or a Surface or SlipModel. window: cells per side (odd); k: "
-           "weight of K4 in Q [1/m]; q_max: exclude cells with Q above it; min_certainty, "
+           "weight of K4 in Q [1/m] (default: the model's, chosen by walking when it was "
+           "trained, else 8); q_max: exclude cells with Q above it; min_certainty, "
            "use_certainty, exclude_inferred: how a map's certainty and inferred layers are "
            "used; seed: of the random planner.")
       .def("choose", &choose, py::arg("map"), py::arg("nominal"),

@@ -86,7 +86,9 @@ def test_the_shipped_model_predicts_what_the_learned_selector_scores():
     inputs.update(foothold.coefficients(m, foot_dir=foot_dir, nominal=nominal))
     rows, cols = choice.window_rows, choice.window_cols
     window = {name: inputs[name][np.ix_(rows, cols)] for name in model.input_names}
-    expected = model.predict(window) + 8.0 * choice.features["K4"]
+    k = model.selection["k"]  # chosen by walking when the shipped model was trained
+    assert k in model.selection["candidates"]
+    expected = model.predict(window) + k * choice.features["K4"]
     np.testing.assert_allclose(choice.q_table, expected, rtol=1e-12, atol=1e-12)
     lo, hi = model.training_slip_range
     assert (model.predict(window) >= lo).all() and (model.predict(window) <= hi).all()

@@ -4,15 +4,20 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <ostream>
 #include <string_view>
 
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/core/fnv1a.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
+#include "foothold/experiments/gauntlet.hpp"
 #include "foothold/features/terrain_descriptors.hpp"
+#include "foothold/harness/experiment_seeds.hpp"
+#include "foothold/harness/progress_line.hpp"
 #include "foothold/learning/sample_set.hpp"
 
 namespace foothold {
@@ -158,6 +163,61 @@ SampleSet poolTrainingSamples(const std::vector<std::filesystem::path>& files,
   return pooled;
 }
 
+// Walks the model with every candidate k on scenes of every family and
+// records the best (ModelTrainingOptions::k_walks).
+SlipModel chooseK(const ModelTrainingOptions& o, const SlipModel& model) {
+  GauntletOptions g;
+  g.walks = o.k_walks;
+  g.seed = deriveSeed(o.seed, SeedStream::kTrainingSelection, 0);
+  g.jobs = o.jobs;
+  const auto shared = std::make_shared<const SlipModel>(model);
+  for (const double k : o.k_candidates) {
+    PlannerSpec spec;
+    spec.kind = PlannerSpec::Kind::kLearned;
+    spec.model = shared;
+    spec.selector.k = k;
+    g.planners.push_back({fmt::format("k={}", k), spec});
+  }
+  say(o.log, fmt::format("train: choosing k by walking {} candidates, {} walks each ({} per "
+                         "family)",
+                         o.k_candidates.size(), g.walks * g.families.size(), g.walks));
+  ProgressLine line(o.progress, "k");
+  g.progress = [&line](std::size_t done, std::size_t total) {
+    line.update(done, total, 0, "walks");
+  };
+  g.stop_requested = [&o] { return o.stop != nullptr && o.stop->load(); };
+  const GauntletResult walked = runGauntlet(g);
+  line.finish();
+  SlipModelSelection selection;
+  selection.candidates = o.k_candidates;
+  selection.walks = static_cast<std::size_t>(g.walks) * g.families.size();
+  selection.seed = g.seed;
+  std::size_t best = 0;
+  std::vector<int> falls(o.k_candidates.size(), 0);
+  for (std::size_t c = 0; c < o.k_candidates.size(); ++c) {
+    double log_sum = 0.0;
+    for (const TerrainFamily family : g.families) {
+      const GauntletCell* cell = walked.find(family, g.planners[c].name);
+      if (cell == nullptr || !std::isfinite(cell->mean_slip) || cell->mean_slip <= 0.0) {
+        throw InputError("train: the walks with k = " + formatNumber(o.k_candidates[c]) + " on " +
+                         std::string(toString(family)) + " measured no slip");
+      }
+      log_sum += std::log(cell->mean_slip);
+      falls[c] += cell->falls + cell->start_failures + cell->diverged;
+    }
+    selection.scores.push_back(std::exp(log_sum / static_cast<double>(g.families.size())));
+    say(o.log, fmt::format("train:   k = {}: geometric mean slip {:.4f}, {} falls",
+                           o.k_candidates[c], selection.scores[c], falls[c]));
+    if (falls[c] < falls[best] ||
+        (falls[c] == falls[best] && selection.scores[c] < selection.scores[best])) {
+      best = c;
+    }
+  }
+  selection.k = o.k_candidates[best];
+  say(o.log, fmt::format("train: k = {}", selection.k));
+  return model.withSelection(std::move(selection));
+}
+
 ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
   if (o.out.empty()) throw InputError("train: no output file");
   if (o.sources.empty()) throw InputError("train: no data source");
@@ -167,6 +227,21 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
                      " is out of range (0.." + std::to_string(kMaxPolicyRounds) + ")");
   }
   if (o.model) o.model->validate();
+  if (o.k_walks < 0 || o.k_walks > 1000) {
+    throw InputError("train: k walks " + std::to_string(o.k_walks) + " is out of range (0..1000)");
+  }
+  if (o.k_walks > 0) {
+    SlipModelSelection probe;  // the candidates alone, checked before any work
+    probe.candidates = o.k_candidates;
+    probe.scores.assign(o.k_candidates.size(), 0.0);
+    probe.k = o.k_candidates.empty() ? -1.0 : o.k_candidates.front();
+    probe.walks = 1;
+    try {
+      probe.validate();
+    } catch (const InputError& e) {
+      throw InputError(std::string("train: k candidates: ") + e.what());
+    }
+  }
   o.validation.validate();
   const std::filesystem::path work =
       o.work_dir.empty() ? std::filesystem::path(o.out).replace_extension(".data") : o.work_dir;
@@ -209,6 +284,11 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
     files.push_back(path);
     names.push_back(name);
     result.collection_time += secondsSince(t2);
+  }
+  if (o.k_walks > 0) {
+    const auto t3 = Clock::now();
+    result.model = chooseK(o, result.model);
+    result.selection_time = secondsSince(t3);
   }
   saveSlipModel(result.model, o.out);
   say(o.log, "train: -> " + o.out.string());

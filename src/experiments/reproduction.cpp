@@ -85,6 +85,7 @@ PlannerSpec shippedModelPlanner(ReproductionRun& run) {
   if (run.shipped_model) {
     spec.kind = PlannerSpec::Kind::kLearned;
     spec.model = run.shipped_model;
+    applyModelSelection(spec);
   }
   return spec;
 }
@@ -107,6 +108,7 @@ Fig7PipelineOptions collectAndEvaluate(ReproductionRun& run, const Plotter& plot
   fig7.keep_journal = true;
   if (PlannerSpec model = shippedModelPlanner(run); model.model) {
     model.selector = plan.evaluation.selector;
+    applyModelSelection(model);
     fig7.extra_conditions.push_back({"learned-model", std::move(model), false, ""});
   }
   fig7.plots = plot.tool();

@@ -715,6 +715,36 @@ SlipModel SlipModel::withValidation(SlipModelValidation v) const {
   return copy;
 }
 
+void SlipModelSelection::validate() const {
+  const auto fail = [](const std::string& what) {
+    throw InputError("slip model selection record: " + what);
+  };
+  const auto weight = [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1e6; };
+  if (!weight(k)) fail("k = " + formatNumber(k) + " (a finite weight in 0..1e6)");
+  if (candidates.empty()) fail("no candidate k");
+  if (scores.size() != candidates.size()) {
+    fail(std::to_string(scores.size()) + " scores for " + std::to_string(candidates.size()) +
+         " candidates");
+  }
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (!weight(candidates[i])) fail("candidate " + formatNumber(candidates[i]));
+    if (!(std::isfinite(scores[i]) && scores[i] >= 0.0)) {
+      fail("score " + formatNumber(scores[i]) + " (finite, >= 0)");
+    }
+  }
+  if (std::find(candidates.begin(), candidates.end(), k) == candidates.end()) {
+    fail("k = " + formatNumber(k) + " is not one of the candidates");
+  }
+  if (walks == 0) fail("walks = 0");
+}
+
+SlipModel SlipModel::withSelection(SlipModelSelection s) const {
+  s.validate();
+  SlipModel copy = *this;
+  copy.selection_ = std::move(s);
+  return copy;
+}
+
 SlipModel SlipModel::withProvenance(SlipModelProvenance p) const {
   SlipModel copy = *this;
   copy.provenance_ = std::move(p);

@@ -244,6 +244,32 @@ std::shared_ptr<const TreeEnsemble> treesFromJson(const Node& basis, std::size_t
   }
 }
 
+Json selectionToJson(const std::optional<SlipModelSelection>& record) {
+  if (!record) return nullptr;
+  return {{"method", "walked"},       {"k", record->k},         {"candidates", record->candidates},
+          {"scores", record->scores}, {"walks", record->walks}, {"seed", record->seed}};
+}
+
+// The optional "selection" record (absent in files without one).
+std::optional<SlipModelSelection> selectionFromJson(const Json& doc, const Node& root,
+                                                    const std::string& source) {
+  if (!doc.contains("selection") || doc["selection"].is_null()) return std::nullopt;
+  const Node node = root["selection"];
+  if (node["method"].text() != "walked") node["method"].fail("must be \"walked\"");
+  SlipModelSelection s;
+  s.k = node["k"].number();
+  s.candidates = node["candidates"].numbers(std::nullopt);
+  s.scores = node["scores"].numbers(s.candidates.size());
+  s.walks = static_cast<std::size_t>(node["walks"].count(1, kMaxCount));
+  s.seed = node["seed"].count(0, std::numeric_limits<std::uint64_t>::max());
+  try {
+    s.validate();
+  } catch (const InputError& e) {
+    throw InputError(source + ": key 'selection': " + e.what());
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string SlipModel::toJson() const {
@@ -301,6 +327,7 @@ std::string SlipModel::toJson() const {
                      {"samples", provenance_.samples}, {"groups", provenance_.groups},
                      {"slip_min", slip_min_},          {"slip_max", slip_max_}};
   doc["validation"] = validationToJson(validation_);
+  if (selection_) doc["selection"] = selectionToJson(selection_);
   // Text that is not UTF-8 (a command line with such a path) is written with U+FFFD.
   return doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
@@ -406,6 +433,7 @@ SlipModel SlipModel::fromJson(std::string_view text, const std::string& source) 
         "training.slip_max}");
   }
   model.validation_ = validationFromJson(root["validation"], source);
+  model.selection_ = selectionFromJson(doc, root, source);
   return model;
 }
 

@@ -38,11 +38,16 @@ std::unique_ptr<FootholdPlanner> makePlanner(const PlannerSpec& spec, std::uint6
   throw InputError("planner: unknown kind");
 }
 
+void applyModelSelection(PlannerSpec& spec) noexcept {
+  if (spec.model && spec.model->selection()) spec.selector.k = spec.model->selection()->k;
+}
+
 PlannerSpec learnedPlannerSpec(const std::filesystem::path& model_file) {
   PlannerSpec spec;
   spec.kind = PlannerSpec::Kind::kLearned;
   if (modelFileKind(model_file) == kSlipModelKind) {
     spec.model = std::make_shared<const SlipModel>(loadSlipModel(model_file));
+    applyModelSelection(spec);
   } else {
     spec.surface = std::make_shared<const DecisionSurface>(DecisionSurface::load(model_file));
   }

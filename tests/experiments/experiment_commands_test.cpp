@@ -78,7 +78,7 @@ TEST_F(ExperimentCommands, TrainWritesAValidatedModelThatWalks) {
   const fs::path model = dir_ / "model.json";
   const std::string args = "train --out " + model.string() +
                            " --sources families --family-trials 4 --basis hinge --knots 2 "
-                           "--lambda 0.1 --folds 2 --jobs 2";
+                           "--lambda 0.1 --folds 2 --k-walks 1 --jobs 2";
   const auto r = runCli(args);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("held-out r2"), std::string::npos) << r.output;
@@ -92,6 +92,11 @@ TEST_F(ExperimentCommands, TrainWritesAValidatedModelThatWalks) {
   EXPECT_NE(doc["training"]["command"].get<std::string>().find("--family-trials 4"),
             std::string::npos);
   EXPECT_EQ(doc["training"]["data_digest"].get<std::string>().rfind("fnv1a64:", 0), 0U);
+  // k chosen by one walk per family and candidate.
+  ASSERT_TRUE(doc["selection"].is_object()) << doc.dump();
+  EXPECT_EQ(doc["selection"]["walks"], 10);
+  EXPECT_EQ(doc["selection"]["candidates"].size(), 5U);
+  EXPECT_NE(r.output.find("train: k = "), std::string::npos) << r.output;
 
   const std::string first = readFile(model);
   const auto again = runCli(args);
@@ -119,7 +124,7 @@ TEST_F(ExperimentCommands, TrainWithAPolicyRoundCollectsWithItsOwnModel) {
   const fs::path model = dir_ / "trees.json";
   const auto r = runCli("train --out " + model.string() +
                         " --sources families --family-trials 4 --basis boosted-trees --trees 20 "
-                        "--depth 2 --folds 2 --policy-rounds 1 --jobs 2");
+                        "--depth 2 --folds 2 --policy-rounds 1 --k-walks 0 --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("families-policy1 with the model of round 0"), std::string::npos)
       << r.output;
@@ -134,6 +139,7 @@ TEST_F(ExperimentCommands, TrainWithAPolicyRoundCollectsWithItsOwnModel) {
   EXPECT_EQ(doc["training"]["groups"], 8);  // four trials of each collection
   EXPECT_NE(doc["training"]["command"].get<std::string>().find("--policy-rounds 1"),
             std::string::npos);
+  EXPECT_FALSE(doc.contains("selection"));  // --k-walks 0: the selector's default k
 
   const auto walk = runCli("walk --kind rough --terrain-seed 3 --path 'forward 0.1' --planner " +
                            model.string() + " --out " + (dir_ / "walk-trees").string());

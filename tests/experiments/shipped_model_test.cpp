@@ -2,6 +2,7 @@
 // and the command that trained it, and is what `--planner learned` selects.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -35,6 +36,13 @@ TEST(ShippedModel, LoadsWithItsValidationAndProvenance) {
   EXPECT_EQ(model.inputNames(), defaultModelInputs());
   // Every input is one the selector computes.
   EXPECT_NO_THROW(SlipModelPlanner(std::make_shared<const SlipModel>(model)));
+  // k was chosen by walking, among the documented candidates.
+  ASSERT_TRUE(model.selection().has_value());
+  const SlipModelSelection& s = *model.selection();
+  EXPECT_EQ(s.candidates, ModelTrainingOptions{}.k_candidates);
+  EXPECT_EQ(s.walks, 50U);
+  const auto best = std::min_element(s.scores.begin(), s.scores.end()) - s.scores.begin();
+  EXPECT_EQ(s.k, s.candidates[static_cast<std::size_t>(best)]);
 }
 
 TEST(ShippedModel, IsThePlannerNamedLearned) {
@@ -43,6 +51,8 @@ TEST(ShippedModel, IsThePlannerNamedLearned) {
   const PlannerSpec spec = parsePlannerSpec("learned");
   EXPECT_EQ(spec.kind, PlannerSpec::Kind::kLearned);
   ASSERT_TRUE(spec.model);
+  ASSERT_TRUE(spec.model->selection().has_value());
+  EXPECT_EQ(spec.selector.k, spec.model->selection()->k);  // the model's k, not the default
   ::setenv("FOOTHOLD_MODEL", "/nonexistent/model.json", 1);
   EXPECT_THROW((void)parsePlannerSpec("learned"), InputError);
   ::unsetenv("FOOTHOLD_MODEL");

@@ -715,6 +715,46 @@ TEST_F(SlipModelFile, DefectsOfTheTreesAreClearErrors) {
     (void)loadError(text.substr(0, length));
 }
 
+TEST_F(SlipModelFile, TheSelectionRecordRoundTripsAndIsChecked) {
+  SlipModelSelection selection;
+  selection.k = 4.0;
+  selection.candidates = {1.0, 4.0, 16.0};
+  selection.scores = {0.07, 0.06, 0.08};
+  selection.walks = 50;
+  selection.seed = 18446744073709551615ULL;
+  const SlipModel m = validatedModel(hinge(4, 0.01)).withSelection(selection);
+  const std::string text = m.toJson();
+  const SlipModel loaded = SlipModel::fromJson(text, "model.json");
+  ASSERT_TRUE(loaded.selection().has_value());
+  EXPECT_EQ(loaded.selection()->k, 4.0);
+  EXPECT_EQ(loaded.selection()->scores, selection.scores);
+  EXPECT_EQ(loaded.selection()->seed, selection.seed);
+  EXPECT_EQ(loaded.toJson(), text);
+  // A file without the record (every file before it) has none.
+  EXPECT_FALSE(SlipModel::fromJson(validatedModel(hinge(4, 0.01)).toJson(), "m.json")
+                   .selection()
+                   .has_value());
+  const auto error = [&](const std::function<void(nlohmann::json&)>& edit) {
+    return loadError(edited(text, edit));
+  };
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["selection"]["k"] = 3.0;
+            }).find("key 'selection': slip model selection record: k = 3 is not one of"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["selection"]["scores"].erase(0);
+            }).find("'selection.scores' must have 3 entries"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) { d["selection"]["walks"] = 0; }).find("selection.walks"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& d) {
+              d["selection"]["method"] = "guessed";
+            }).find("must be \"walked\""),
+            std::string::npos);
+  selection.k = -1.0;
+  EXPECT_THROW((void)m.withSelection(selection), InputError);
+}
+
 TEST_F(SlipModelFile, EveryTruncationIsAnError) {
   const std::string text = validatedModel(hinge(4, 0.01, true)).toJson();
   const std::size_t last = text.rfind('}');

@@ -51,6 +51,7 @@ EvaluationCondition extraCondition(const std::string& spec, const EvaluationProt
                      "' is walked already; give learned or a surface or model file");
   }
   c.planner.selector = protocol.selector;
+  applyModelSelection(c.planner);
   c.name = spec == "learned" ? "learned-model" : std::filesystem::path(spec).stem().string();
   return c;
 }

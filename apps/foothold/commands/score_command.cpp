@@ -70,6 +70,8 @@ PlannerSpec plannerSpec(const ScoreOptions& o) {
   spec.heuristic.certainty = certainty;
   spec.selector.window = o.window;
   spec.selector.k = o.k;
+  // Without --k, a model's own k (chosen by walking when it was trained).
+  if (o.k_option->count() == 0) applyModelSelection(spec);
   spec.selector.q_max = o.q_max;
   spec.selector.certainty = certainty;
   return spec;
@@ -145,8 +147,10 @@ void addScoreCommand(CLI::App& app) {
   sub->add_option("--foot-dir", options->foot_dir,
                   "Foot motion at touch-down fx,fy,fz in the map frame, for K3 (default 0,0,-1).");
   sub->add_option("--window", options->window, "Cells per side of the window, odd (default 15).");
-  options->k_option = sub->add_option("--k", options->k,
-                                      "Weight of K4 in Q [1/m], >= 0 (default 8; learned only).");
+  options->k_option = sub->add_option(
+      "--k", options->k,
+      "Weight of K4 in Q [1/m], >= 0 (default: the slip model's own, chosen by walking "
+      "when it was trained, else 8; learned only).");
   options->q_max_option = sub->add_option(
       "--q-max", options->q_max, "Exclude cells with Q above this (default: none; learned only).");
   CLI::Option* certainty =

@@ -28,6 +28,7 @@ struct TrainOptions {
   bool quick = false;
   std::size_t family_trials = 0;
   int policy_rounds = 0;
+  int k_walks = 5;
   std::string sources = "families";
   std::string basis;
   std::string learners = "ridge";
@@ -50,6 +51,7 @@ std::string commandLine(const TrainOptions& o) {
   if (o.quick) line += " --quick";
   if (o.family_trials > 0) line += fmt::format(" --family-trials {}", o.family_trials);
   if (o.policy_rounds > 0) line += fmt::format(" --policy-rounds {}", o.policy_rounds);
+  if (o.k_walks != 5) line += fmt::format(" --k-walks {}", o.k_walks);
   if (o.basis.empty() && o.learners != "ridge") line += " --learners " + o.learners;
   if (o.basis == "boosted-trees") {
     line += fmt::format(" --basis {} --trees {} --depth {} --learning-rate {}", o.basis, o.trees,
@@ -70,6 +72,7 @@ void runTrain(const TrainOptions& o) {
   options.quick = o.quick;
   options.family_trials = o.family_trials;
   options.policy_rounds = o.policy_rounds;
+  options.k_walks = o.k_walks;
   options.sources.clear();
   std::stringstream in(o.sources);
   std::string item;
@@ -104,8 +107,9 @@ void runTrain(const TrainOptions& o) {
   const InterruptFlag interrupt;
   options.stop = interrupt.flag();
   const ModelTrainingResult r = trainSlipModel(options);
-  std::cout << fmt::format("train: collection {:.1f} s, learning {:.1f} s, data {}\n",
-                           r.collection_time, r.learning_time, r.data_digest);
+  std::cout << fmt::format(
+      "train: collection {:.1f} s, learning {:.1f} s, choosing k {:.1f} s, data {}\n",
+      r.collection_time, r.learning_time, r.selection_time, r.data_digest);
 }
 
 }  // namespace
@@ -139,6 +143,11 @@ void addTrainCommand(CLI::App& app) {
                   "with the model just fitted choosing the footholds, then fits again on "
                   "everything (default 0).")
       ->check(CLI::Range(0, kMaxPolicyRounds));
+  sub->add_option("--k-walks", options->k_walks,
+                  "Walks per terrain family and candidate k (1, 2, 4, 8, 16) that choose the "
+                  "weight k of K4 the model is used with (default 5; 0: no walks, the "
+                  "selector's default k = 8).")
+      ->check(CLI::Range(0, 1000));
   sub->add_option("--sources", options->sources,
                   "Collections pooled, comma-separated from families, random, primitives "
                   "(default families).");

@@ -52,6 +52,15 @@ struct ModelTrainingOptions {
   /// seed + r (the same number of trials), and the model is fitted again on
   /// everything collected. 0..kMaxPolicyRounds.
   int policy_rounds = 0;
+  /// Choosing the weight k of K4 in the selector's Q = P + k·K4 by walking:
+  /// the final model walks every terrain family `k_walks` times per
+  /// candidate of `k_candidates` (scenes and walks of the seed stream
+  /// kTrainingSelection, disjoint from the collections' and the benchmark's),
+  /// and the candidate with the fewest falls, then the lowest geometric mean
+  /// over the families of the mean slip per stance, is recorded in the file
+  /// (SlipModel::selection()). 0 = no walks: the selector's default k.
+  int k_walks = 5;
+  std::vector<double> k_candidates{1.0, 2.0, 4.0, 8.0, 16.0};
   std::vector<std::string> inputs = defaultModelInputs();
   /// The learner's settings; empty = chosen by cross-validation over `grid`.
   std::optional<SlipModelOptions> model;
@@ -75,6 +84,7 @@ struct ModelTrainingResult {
   std::string data_digest;                ///< of the pooled sample files
   double collection_time = 0.0;           ///< [s]
   double learning_time = 0.0;             ///< [s]
+  double selection_time = 0.0;            ///< [s] walking the k candidates
 };
 
 /// Runs the pipeline and writes the model atomically. InputError for bad

@@ -25,6 +25,7 @@ enum class SeedStream : std::uint64_t {
   kGauntletTerrain = 7,        ///< scene i of every family of the terrain-family benchmark
   kGauntletRun = 8,            ///< walk i of the terrain-family benchmark (every planner)
   kCollectionFamilyScene = 9,  ///< the scene of a families-strategy collection trial
+  kTrainingSelection = 10,     ///< the benchmark seed of `train`'s walks that choose k
 };
 
 /// SplitMix64's finaliser: a bijection of 64-bit words with good avalanche.

@@ -129,6 +129,23 @@ struct SlipModelValidation {
   void validate() const;
 };
 
+/// How the weight k of K4 in the selector's Q = P + k·K4 was chosen for a
+/// model: by walking (`foothold train`, docs/learning.md "Choosing k by
+/// walking"). A planner made from the model uses `k` unless told otherwise.
+struct SlipModelSelection {
+  double k = 8.0;                  ///< the chosen weight [1/m], finite, ≥ 0
+  std::vector<double> candidates;  ///< the weights walked, k among them
+  /// Per candidate: the geometric mean over the families of the mean slip
+  /// per stance of its walks (the lower the better).
+  std::vector<double> scores;
+  std::size_t walks = 0;   ///< walks per candidate
+  std::uint64_t seed = 0;  ///< of the scenes and walks
+
+  /// InputError naming the field when the record is inconsistent (k not a
+  /// candidate, sizes that differ, a value out of range, no walk).
+  void validate() const;
+};
+
 /// What made a slip model file; free text, written and read back verbatim.
 struct SlipModelProvenance {
   std::string command;
@@ -192,6 +209,12 @@ class SlipModel {
   }
   /// A copy carrying `v` as its record; InputError when it is out of range.
   [[nodiscard]] SlipModel withValidation(SlipModelValidation v) const;
+  /// How k was chosen for the model, when it was (nullopt: the selector's default).
+  [[nodiscard]] const std::optional<SlipModelSelection>& selection() const noexcept {
+    return selection_;
+  }
+  /// A copy carrying `s`; InputError when it is inconsistent.
+  [[nodiscard]] SlipModel withSelection(SlipModelSelection s) const;
   [[nodiscard]] const SlipModelProvenance& provenance() const noexcept { return provenance_; }
   /// A copy carrying `p`.
   [[nodiscard]] SlipModel withProvenance(SlipModelProvenance p) const;
@@ -227,6 +250,7 @@ class SlipModel {
   double slip_min_ = 0.0;
   double slip_max_ = 0.0;
   std::optional<SlipModelValidation> validation_;
+  std::optional<SlipModelSelection> selection_;
   SlipModelProvenance provenance_;
 };
 

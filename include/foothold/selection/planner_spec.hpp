@@ -46,9 +46,15 @@ struct PlannerSpec {
 [[nodiscard]] std::unique_ptr<FootholdPlanner> makePlanner(const PlannerSpec& spec,
                                                            std::uint64_t seed);
 
+/// Sets spec.selector.k to the k its slip model was walked with in training
+/// (SlipModel::selection()), when it has a model with one; otherwise leaves
+/// it. Every place that makes a learned planner of a model and sets its
+/// selector parameters calls this after them, so a model walks with its k.
+void applyModelSelection(PlannerSpec& spec) noexcept;
+
 /// The learned planner of a decision-surface or slip-model file (told apart
-/// by the file's "kind"). InputError naming the file when it cannot be read
-/// or is neither.
+/// by the file's "kind"); a slip model's own k applies (applyModelSelection). InputError naming the
+/// file when it cannot be read or is neither.
 [[nodiscard]] PlannerSpec learnedPlannerSpec(const std::filesystem::path& model_file);
 
 /// "nominal", "random", "heuristic", "learned" (the model file
