@@ -2,6 +2,7 @@
 // the paper's findings, the collections, the surfaces with their held-out
 // validation, the figures and the problems met.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -250,6 +251,14 @@ void markdownShippedModel(std::ostream& md, const ReproductionRun& run) {
         v->quality.n);
   } else {
     md << "Its file holds no validation.\n";
+  }
+  if (const auto& k = m.selection()) {
+    const auto best = static_cast<std::size_t>(
+        std::find(k->candidates.begin(), k->candidates.end(), k->k) - k->candidates.begin());
+    md << fmt::format(
+        "It walks with k = {} (the weight of K4 in Q), chosen in training among k = {} by {} "
+        "walks per candidate over every family: geometric mean slip per stance {:.4f}.\n",
+        k->k, fmt::join(k->candidates, ", "), k->walks, k->scores[best]);
   }
 }
 
