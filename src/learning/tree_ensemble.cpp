@@ -116,17 +116,17 @@ TreeEnsemble TreeEnsemble::fromTrees(std::size_t dims, float base_score,
 }
 
 double TreeEnsemble::predict(const double* x) const noexcept {
-  // Single precision throughout, as XGBoost predicts: the same inputs give
-  // the same bits.
+  // The walk of predictColumns for one point, in single precision as
+  // XGBoost predicts: the same inputs give the same bits.
   float sum = base_score_;
-  for (const RegressionTree& tree : trees_) {
-    std::int32_t node = 0;
-    while (tree.feature[static_cast<std::size_t>(node)] >= 0) {
+  for (std::size_t t = 0; t < root_.size(); ++t) {
+    std::int32_t node = root_[t];
+    for (std::int32_t d = 0; d < depth_[t]; ++d) {
+      const auto v = static_cast<float>(x[flat_feature_[static_cast<std::size_t>(node)]]);
       const auto i = static_cast<std::size_t>(node);
-      const auto v = static_cast<float>(x[tree.feature[i]]);
-      node = v < tree.value[i] ? tree.left[i] : tree.right[i];
+      node = v < flat_value_[i] ? flat_left_[i] : flat_right_[i];
     }
-    sum += tree.value[static_cast<std::size_t>(node)];
+    sum += flat_value_[static_cast<std::size_t>(node)];
   }
   return sum;
 }

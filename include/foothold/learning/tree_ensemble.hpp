@@ -97,7 +97,8 @@ class TreeEnsemble {
   float base_score_ = 0.0F;
   std::vector<RegressionTree> trees_;
   std::size_t leaves_ = 0;
-  // predictColumns' layout: every tree's nodes concatenated, a leaf pointing
+  // The layout predict and predictColumns walk (trees_ is what the file
+  // holds): every tree's nodes concatenated, a leaf pointing
   // to itself (feature 0), so that `depth_[t]` steps from the root reach the
   // leaf of any point.
   std::vector<std::int32_t> flat_feature_;
