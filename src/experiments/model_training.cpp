@@ -9,6 +9,7 @@
 #include <iterator>
 #include <ostream>
 #include <string_view>
+#include <utility>
 
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
@@ -49,9 +50,12 @@ std::size_t familyTrials(const ModelTrainingOptions& o, const CollectionProtocol
 }
 
 // Pools `files`, chooses the learner (or validates the given one), fits it
-// on everything and puts it and its counts into `result`.
+// on everything and puts it and its counts into `result`. `finalists` gets
+// the models to compare by walking, each fitted on everything with its own
+// validation: result.model first, then the search's other finalists.
 void learnFromFiles(const ModelTrainingOptions& o, const std::vector<std::filesystem::path>& files,
-                    const std::vector<std::string>& names, ModelTrainingResult& result) {
+                    const std::vector<std::string>& names, ModelTrainingResult& result,
+                    std::vector<SlipModel>& finalists) {
   const auto t1 = Clock::now();
   const SampleSet pooled = poolTrainingSamples(files, names, o.inputs);
   const SlipDataset data = slipDatasetFromSamples(pooled, o.inputs);
@@ -68,21 +72,28 @@ void learnFromFiles(const ModelTrainingOptions& o, const std::vector<std::filesy
   say(o.log, fmt::format("train: {} samples ({} failures, {} left out with an unknown input) "
                          "from {} trials",
                          result.samples, result.failures, data.dropped_non_finite, result.groups));
-  SlipModelOptions chosen;
-  SlipModelValidation validation;
+  // (options, validation) of every model to fit, the first the chosen one.
+  std::vector<std::pair<SlipModelOptions, SlipModelValidation>> fits;
   if (o.model) {
-    chosen = *o.model;
-    const SlipModelCrossValidation cv = crossValidateSlipModel(pooled, data, chosen, o.validation);
+    const SlipModelCrossValidation cv =
+        crossValidateSlipModel(pooled, data, *o.model, o.validation);
+    SlipModelValidation validation;
     validation.folds = o.validation.folds;
     validation.group_by = o.validation.group_by;
     validation.seed = o.validation.seed;
     validation.quality = cv.quality;
     validation.candidates = 1;
+    fits.emplace_back(*o.model, validation);
     result.search.reset();
   } else {
     SlipModelSearch search = searchSlipModel(pooled, data, o.grid, o.validation);
-    chosen = search.candidates[search.best].options;
-    validation = search.validation;
+    std::vector<std::size_t> chosen = slipModelFinalists(search);
+    if (o.k_walks == 0 || !o.walk_penalties) chosen.resize(1);
+    for (const std::size_t i : chosen) {
+      SlipModelValidation validation = search.validation;
+      validation.quality = search.candidates[i].quality;
+      fits.emplace_back(search.candidates[i].options, validation);
+    }
     result.search = std::move(search);
   }
   result.data_digest = fileDigest(files);
@@ -91,12 +102,18 @@ void learnFromFiles(const ModelTrainingOptions& o, const std::vector<std::filesy
   provenance.data_digest = result.data_digest;
   provenance.samples = result.samples;
   provenance.groups = result.groups;
-  result.model = SlipModel::fit(data, chosen).withValidation(validation).withProvenance(provenance);
+  finalists.clear();
+  for (const auto& [options, validation] : fits) {
+    finalists.push_back(
+        SlipModel::fit(data, options).withValidation(validation).withProvenance(provenance));
+    say(o.log, fmt::format("train: {}{}: held-out r2 {:.3f}, rmse {:.4f}, Spearman {:.3f} (n {}, "
+                           "{} folds by trial)",
+                           finalists.size() == 1 ? "" : "finalist: ", describe(options),
+                           validation.quality.r2, validation.quality.rmse,
+                           validation.quality.spearman, validation.quality.n, validation.folds));
+  }
+  result.model = finalists.front();
   result.learning_time += secondsSince(t1);
-  say(o.log, fmt::format("train: {}: held-out r2 {:.3f}, rmse {:.4f}, Spearman {:.3f} (n {}, {} "
-                         "folds by trial)",
-                         describe(chosen), validation.quality.r2, validation.quality.rmse,
-                         validation.quality.spearman, validation.quality.n, validation.folds));
 }
 
 }  // namespace
@@ -163,24 +180,29 @@ SampleSet poolTrainingSamples(const std::vector<std::filesystem::path>& files,
   return pooled;
 }
 
-// Walks the model with every candidate k on scenes of every family and
-// records the best (ModelTrainingOptions::k_walks).
-SlipModel chooseK(const ModelTrainingOptions& o, const SlipModel& model) {
+// Walks every finalist with every candidate k on scenes of every family and
+// returns the best pair's model with its k recorded (ModelTrainingOptions::
+// k_walks and walk_penalties).
+SlipModel chooseByWalking(const ModelTrainingOptions& o, const std::vector<SlipModel>& finalists) {
   GauntletOptions g;
   g.walks = o.k_walks;
   g.seed = deriveSeed(o.seed, SeedStream::kTrainingSelection, 0);
   g.jobs = o.jobs;
-  const auto shared = std::make_shared<const SlipModel>(model);
-  for (const double k : o.k_candidates) {
-    PlannerSpec spec;
-    spec.kind = PlannerSpec::Kind::kLearned;
-    spec.model = shared;
-    spec.selector.k = k;
-    g.planners.push_back({fmt::format("k={}", k), spec});
+  const std::size_t ks = o.k_candidates.size();
+  for (std::size_t m = 0; m < finalists.size(); ++m) {
+    const auto shared = std::make_shared<const SlipModel>(finalists[m]);
+    for (const double k : o.k_candidates) {
+      PlannerSpec spec;
+      spec.kind = PlannerSpec::Kind::kLearned;
+      spec.model = shared;
+      spec.selector.k = k;
+      g.planners.push_back({fmt::format("m{} k={}", m + 1, k), spec});
+    }
   }
-  say(o.log, fmt::format("train: choosing k by walking {} candidates, {} walks each ({} per "
+  say(o.log, fmt::format("train: choosing {}k by walking {} candidates, {} walks each ({} per "
                          "family)",
-                         o.k_candidates.size(), g.walks * g.families.size(), g.walks));
+                         finalists.size() > 1 ? "the penalty and " : "", g.planners.size(),
+                         g.walks * g.families.size(), g.walks));
   ProgressLine line(o.progress, "k");
   g.progress = [&line](std::size_t done, std::size_t total) {
     line.update(done, total, 0, "walks");
@@ -188,34 +210,43 @@ SlipModel chooseK(const ModelTrainingOptions& o, const SlipModel& model) {
   g.stop_requested = [&o] { return o.stop != nullptr && o.stop->load(); };
   const GauntletResult walked = runGauntlet(g);
   line.finish();
-  SlipModelSelection selection;
-  selection.candidates = o.k_candidates;
-  selection.walks = static_cast<std::size_t>(g.walks) * g.families.size();
-  selection.seed = g.seed;
+  std::vector<double> scores(g.planners.size(), 0.0);
+  std::vector<int> falls(g.planners.size(), 0);
   std::size_t best = 0;
-  std::vector<int> falls(o.k_candidates.size(), 0);
-  for (std::size_t c = 0; c < o.k_candidates.size(); ++c) {
+  for (std::size_t c = 0; c < g.planners.size(); ++c) {
     double log_sum = 0.0;
     for (const TerrainFamily family : g.families) {
       const GauntletCell* cell = walked.find(family, g.planners[c].name);
       if (cell == nullptr || !std::isfinite(cell->mean_slip) || cell->mean_slip <= 0.0) {
-        throw InputError("train: the walks with k = " + formatNumber(o.k_candidates[c]) + " on " +
-                         std::string(toString(family)) + " measured no slip");
+        throw InputError("train: the walks with k = " + formatNumber(o.k_candidates[c % ks]) +
+                         " on " + std::string(toString(family)) + " measured no slip");
       }
       log_sum += std::log(cell->mean_slip);
       falls[c] += cell->falls + cell->start_failures + cell->diverged;
     }
-    selection.scores.push_back(std::exp(log_sum / static_cast<double>(g.families.size())));
+    scores[c] = std::exp(log_sum / static_cast<double>(g.families.size()));
+    if (c % ks == 0 && finalists.size() > 1) {
+      say(o.log,
+          fmt::format("train:   model {}: {}", c / ks + 1, describe(finalists[c / ks].options())));
+    }
     say(o.log, fmt::format("train:   k = {}: geometric mean slip {:.4f}, {} falls",
-                           o.k_candidates[c], selection.scores[c], falls[c]));
-    if (falls[c] < falls[best] ||
-        (falls[c] == falls[best] && selection.scores[c] < selection.scores[best])) {
+                           o.k_candidates[c % ks], scores[c], falls[c]));
+    if (falls[c] < falls[best] || (falls[c] == falls[best] && scores[c] < scores[best])) {
       best = c;
     }
   }
-  selection.k = o.k_candidates[best];
-  say(o.log, fmt::format("train: k = {}", selection.k));
-  return model.withSelection(std::move(selection));
+  const std::size_t learner = best / ks;
+  SlipModelSelection selection;
+  selection.candidates = o.k_candidates;
+  selection.scores.assign(scores.begin() + static_cast<std::ptrdiff_t>(learner * ks),
+                          scores.begin() + static_cast<std::ptrdiff_t>((learner + 1) * ks));
+  selection.walks = static_cast<std::size_t>(g.walks) * g.families.size();
+  selection.seed = g.seed;
+  selection.k = o.k_candidates[best % ks];
+  say(o.log, finalists.size() > 1 ? fmt::format("train: model {} ({}), k = {}", learner + 1,
+                                                describe(finalists[learner].options()), selection.k)
+                                  : fmt::format("train: k = {}", selection.k));
+  return finalists[learner].withSelection(std::move(selection));
 }
 
 ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
@@ -248,6 +279,7 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
   std::filesystem::create_directories(work);
 
   ModelTrainingResult result;
+  std::vector<SlipModel> finalists;
   std::vector<std::filesystem::path> files;
   std::vector<std::string> names;
   const auto t0 = Clock::now();
@@ -265,7 +297,7 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
   }
   result.collection_time = secondsSince(t0);
   for (int round = 0;; ++round) {
-    learnFromFiles(o, files, names, result);
+    learnFromFiles(o, files, names, result, finalists);
     if (round == o.policy_rounds) break;
     // The model just fitted walks fresh family scenes (the protocol's seed
     // moved on by the round). Its own choices, pooled with everything
@@ -287,7 +319,8 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
   }
   if (o.k_walks > 0) {
     const auto t3 = Clock::now();
-    result.model = chooseK(o, result.model);
+    result.model = chooseByWalking(o, finalists);
+    result.models_walked = finalists.size();
     result.selection_time = secondsSince(t3);
   }
   saveSlipModel(result.model, o.out);

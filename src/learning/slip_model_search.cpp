@@ -188,6 +188,21 @@ std::optional<std::size_t> chooseSlipModelCandidate(
   return best;
 }
 
+std::vector<std::size_t> slipModelFinalists(const SlipModelSearch& search) {
+  std::vector<std::size_t> finalists;
+  if (search.best >= search.candidates.size()) return finalists;
+  finalists.push_back(search.best);
+  const SlipModelOptions& chosen = search.candidates[search.best].options;
+  for (std::size_t i = 0; i < search.candidates.size(); ++i) {
+    const SlipModelCandidate& c = search.candidates[i];
+    if (i != search.best && c.validated() && sameBasis(c.options, chosen) &&
+        c.options.ridge_lambda != chosen.ridge_lambda) {
+      finalists.push_back(i);
+    }
+  }
+  return finalists;
+}
+
 SlipModelSearch searchSlipModel(const SampleSet& samples, const SlipDataset& data,
                                 const std::vector<SlipModelOptions>& grid,
                                 const CrossValidationOptions& cv) {

@@ -60,6 +60,7 @@ TEST_F(ExitCodeContract, EveryBadValueIsExitTwoWithTheToolsErrorLine) {
       {"train --learners all --basis hinge --out OUT.json", "--learners"},
       {"train --policy-rounds 11 --out OUT.json", "--policy-rounds"},
       {"train --k-walks -1 --out OUT.json", "--k-walks"},
+      {"train --no-walk-penalties --basis hinge --out OUT.json", "--no-walk-penalties"},
       {"score --map MAP --selector heuristic --nominal 0.2,0.2 --k 4 --out OUT.csv", "--k"},
       {"score --map MAP --selector heuristic --nominal 0.2,0.2 --min-certainty 3 --out OUT.csv",
        "--certainty"},

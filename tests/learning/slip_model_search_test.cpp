@@ -225,6 +225,33 @@ TEST(SlipModelSearch, ChoiceRule) {
   EXPECT_FALSE(chooseSlipModelCandidate({}).has_value());
 }
 
+// The finalists that walk: the chosen candidate, then its basis with every
+// other λ in grid order; other bases, failed candidates and a repeat of the
+// chosen λ are left out.
+TEST(SlipModelSearch, FinalistsAreTheChosenBasisWithEveryOtherPenalty) {
+  SlipModelSearch search;
+  const auto add = [&search](const SlipModelOptions& o, bool failed = false) {
+    SlipModelCandidate c;
+    c.options = o;
+    c.quality.r2 = 0.3;
+    if (failed) c.failure = "fold 2 of 5: too few samples";
+    search.candidates.push_back(c);
+  };
+  add(polynomial(1, 0.1));  // 0: another basis
+  add(hinge(8, 1e-3));      // 1
+  add(hinge(8, 1e-4));      // 2: chosen
+  add(hinge(4, 1e-2));      // 3: another knot count
+  add(hinge(8, 1e-2), true);
+  add(hinge(8, 1.0));   // 5
+  add(hinge(8, 1e-4));  // 6: the chosen λ again
+  search.best = 2;
+  EXPECT_EQ(slipModelFinalists(search), (std::vector<std::size_t>{2, 1, 5}));
+  search.best = 0;
+  EXPECT_EQ(slipModelFinalists(search), (std::vector<std::size_t>{0}));
+  search.candidates.clear();
+  EXPECT_TRUE(slipModelFinalists(search).empty());
+}
+
 TEST(SlipModelSearch, FailuresAreReportedAndNoValidCandidateIsAnError) {
   const SampleSet samples = makeTrialSamples(5, 3, 0.01, quadraticInK1K2());
   const SlipDataset data = slipDatasetFromSamples(samples, {"K1", "K2"});

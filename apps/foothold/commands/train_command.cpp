@@ -29,6 +29,7 @@ struct TrainOptions {
   std::size_t family_trials = 0;
   int policy_rounds = 0;
   int k_walks = 5;
+  bool walk_penalties = true;
   std::string sources = "families";
   std::string basis;
   std::string learners = "ridge";
@@ -52,6 +53,7 @@ std::string commandLine(const TrainOptions& o) {
   if (o.family_trials > 0) line += fmt::format(" --family-trials {}", o.family_trials);
   if (o.policy_rounds > 0) line += fmt::format(" --policy-rounds {}", o.policy_rounds);
   if (o.k_walks != 5) line += fmt::format(" --k-walks {}", o.k_walks);
+  if (o.basis.empty() && !o.walk_penalties) line += " --no-walk-penalties";
   if (o.basis.empty() && o.learners != "ridge") line += " --learners " + o.learners;
   if (o.basis == "boosted-trees") {
     line += fmt::format(" --basis {} --trees {} --depth {} --learning-rate {}", o.basis, o.trees,
@@ -73,6 +75,7 @@ void runTrain(const TrainOptions& o) {
   options.family_trials = o.family_trials;
   options.policy_rounds = o.policy_rounds;
   options.k_walks = o.k_walks;
+  options.walk_penalties = o.walk_penalties;
   options.sources.clear();
   std::stringstream in(o.sources);
   std::string item;
@@ -108,7 +111,7 @@ void runTrain(const TrainOptions& o) {
   options.stop = interrupt.flag();
   const ModelTrainingResult r = trainSlipModel(options);
   std::cout << fmt::format(
-      "train: collection {:.1f} s, learning {:.1f} s, choosing k {:.1f} s, data {}\n",
+      "train: collection {:.1f} s, learning {:.1f} s, walking {:.1f} s, data {}\n",
       r.collection_time, r.learning_time, r.selection_time, r.data_digest);
 }
 
@@ -122,8 +125,8 @@ void addTrainCommand(CLI::App& app) {
       "random footholds on fresh scenes of every terrain family (failures labelled; with "
       "--sources also the paper's random-terrain and primitive strategies), choose the "
       "learner (a ridge basis or boosted trees) and its settings "
-      "by cross-validation on held-out trials (unless --basis is given), fit on all of "
-      "it and write OUT with its validation, its command and the digest of its data. Complete "
+      "by cross-validation on held-out trials and by walking (unless --basis is given), fit on all "
+      "of it and write OUT with its validation, its command and the digest of its data. Complete "
       "collections in the work directory are reused; an interrupted one resumes. Use the model "
       "with --planner OUT, or as the default of --planner learned through $FOOTHOLD_MODEL. See "
       "docs/learning.md.");
@@ -148,6 +151,11 @@ void addTrainCommand(CLI::App& app) {
                   "weight k of K4 the model is used with (default 5; 0: no walks, the "
                   "selector's default k = 8).")
       ->check(CLI::Range(0, 1000));
+  CLI::Option* walk_penalties = sub->add_flag(
+      "!--no-walk-penalties", options->walk_penalties,
+      "Without --basis: choose k by walking the cross-validated basis with its own ridge "
+      "penalty only (default: every penalty of the grid walks with every k, and the pair that "
+      "walks best is written).");
   sub->add_option("--sources", options->sources,
                   "Collections pooled, comma-separated from families, random, primitives "
                   "(default families).");
@@ -181,6 +189,7 @@ void addTrainCommand(CLI::App& app) {
                   "polynomial and hinge bases, default), boosted-trees or all.")
       ->check(CLI::IsMember({"ridge", "boosted-trees", "all"}))
       ->excludes(basis);
+  walk_penalties->excludes(basis);
   sub->add_option("--folds", options->folds,
                   "Cross-validation folds, by trial (default 5; at least 2).");
   sub->add_option("--cv-seed", options->cv_seed, "Seed of the fold assignment (default 1).");

@@ -5,12 +5,13 @@
 // random planner on fresh scenes of every terrain family (failures labelled,
 // sample_collector.hpp) and with the paper's two strategies (random rough
 // ground and the ground-primitive sweep), pools them — each trial one group,
-// so cross-validation never splits a walk — chooses the learner's basis and
-// ridge penalty by grouped k-fold cross-validation on held-out trials, fits
-// the chosen model on everything, and writes it with its validation, the
-// command that made it and a digest of its training data
-// (docs/learning.md, "Slip models"). Collections already complete in the
-// work directory are reused, and an interrupted one resumes.
+// so cross-validation never splits a walk — chooses the learner's basis by
+// grouped k-fold cross-validation on held-out trials, fits it on everything
+// with each ridge penalty of the grid, chooses the penalty and the weight k
+// of K4 by walking every terrain family, and writes the model with its
+// validation, its k, the command that made it and a digest of its training
+// data (docs/learning.md, "Slip models"). Collections already complete in
+// the work directory are reused, and an interrupted one resumes.
 #pragma once
 
 #include <atomic>
@@ -61,6 +62,13 @@ struct ModelTrainingOptions {
   /// (SlipModel::selection()). 0 = no walks: the selector's default k.
   int k_walks = 5;
   std::vector<double> k_candidates{1.0, 2.0, 4.0, 8.0, 16.0};
+  /// When the settings are searched (`model` empty) and k_walks > 0, the
+  /// ridge penalty is chosen by walking too: every candidate of the chosen
+  /// basis (slipModelFinalists(), one per λ of the grid), fitted on
+  /// everything, walks with every k, and the (λ, k) pair with the fewest
+  /// falls, then the lowest geometric mean slip, is the model written.
+  /// false: only the r² choice walks.
+  bool walk_penalties = true;
   std::vector<std::string> inputs = defaultModelInputs();
   /// The learner's settings; empty = chosen by cross-validation over `grid`.
   std::optional<SlipModelOptions> model;
@@ -84,7 +92,8 @@ struct ModelTrainingResult {
   std::string data_digest;                ///< of the pooled sample files
   double collection_time = 0.0;           ///< [s]
   double learning_time = 0.0;             ///< [s]
-  double selection_time = 0.0;            ///< [s] walking the k candidates
+  double selection_time = 0.0;            ///< [s] walking the learners and k candidates
+  std::size_t models_walked = 0;          ///< fitted models compared by walking (0: no walks)
 };
 
 /// Runs the pipeline and writes the model atomically. InputError for bad

@@ -79,6 +79,14 @@ inline constexpr double kSlipModelR2Tie = 1e-3;
 [[nodiscard]] std::optional<std::size_t> chooseSlipModelCandidate(
     const std::vector<SlipModelCandidate>& candidates);
 
+/// The candidates of `search` to compare by walking: the chosen one first,
+/// then every other validated candidate of the same basis (its other ridge
+/// penalties), in grid order. Held-out r² picks the basis well, but not the
+/// penalty a selector walks best with: λ sets how smoothly the predictions
+/// rank the cells of a window, which r² barely sees (docs/learning.md,
+/// "Training the shipped model").
+[[nodiscard]] std::vector<std::size_t> slipModelFinalists(const SlipModelSearch& search);
+
 /// Cross-validates every options of `grid` on one fold assignment and chooses
 /// one (chooseSlipModelCandidate). InputError on an empty grid or an invalid
 /// options in it, from assignFolds, or when no candidate validates (naming the
