@@ -245,7 +245,7 @@ void markdownShippedModel(std::ostream& md, const ReproductionRun& run) {
       p.command, p.samples, p.groups, p.data_digest);
   if (const auto& v = m.validation()) {
     md << fmt::format(
-        "Held-out over {} folds of whole `{}` groups, best of {} candidates: rmse {:.4f}, r² "
+        "Held-out over {} folds of whole `{}` groups, one of {} candidates validated: rmse {:.4f}, r² "
         "{:.3f}, Spearman ρ {:.3f} (n = {}).\n",
         v->folds, v->group_by, v->candidates, v->quality.rmse, v->quality.r2, v->quality.spearman,
         v->quality.n);
