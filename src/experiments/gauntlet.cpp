@@ -169,6 +169,21 @@ GauntletCell summariseGauntletCell(TerrainFamily family, const std::string& plan
   return c;
 }
 
+GauntletWalkCost gauntletWalkCost(const std::vector<GauntletWalk>& walks, TerrainFamily family,
+                                  std::string_view planner, double failure_cost) {
+  GauntletWalkCost c;
+  double sum = 0.0;
+  for (const GauntletWalk& w : walks) {
+    if (w.family != family || w.planner != planner) continue;
+    const bool failed = w.fell || w.start_failed || w.diverged || !std::isfinite(w.mean_slip);
+    sum += failed ? failure_cost : w.mean_slip;
+    c.failures += failed ? 1 : 0;
+    ++c.walks;
+  }
+  if (c.walks > 0) c.mean_cost = sum / c.walks;
+  return c;
+}
+
 GauntletResult runGauntlet(const GauntletOptions& o) {
   o.validate();
   const auto start = std::chrono::steady_clock::now();

@@ -210,30 +210,35 @@ SlipModel chooseByWalking(const ModelTrainingOptions& o, const std::vector<SlipM
   g.stop_requested = [&o] { return o.stop != nullptr && o.stop->load(); };
   const GauntletResult walked = runGauntlet(g);
   line.finish();
+  // A walk costs its mean slip per stance, or the failure slip of the
+  // training labels when it fell, failed to start or diverged: one fall in a
+  // family's few walks weighs like the slip it stands for, not as a veto
+  // that a lucky, worse-slipping candidate wins by.
+  const double failure_cost =
+      defaultCollectionProtocol(CollectionStrategy::kFamilies, o.quick).families.failure_slip;
   std::vector<double> scores(g.planners.size(), 0.0);
   std::vector<int> falls(g.planners.size(), 0);
   std::size_t best = 0;
   for (std::size_t c = 0; c < g.planners.size(); ++c) {
     double log_sum = 0.0;
     for (const TerrainFamily family : g.families) {
-      const GauntletCell* cell = walked.find(family, g.planners[c].name);
-      if (cell == nullptr || !std::isfinite(cell->mean_slip) || cell->mean_slip <= 0.0) {
+      const GauntletWalkCost cost =
+          gauntletWalkCost(walked.runs, family, g.planners[c].name, failure_cost);
+      falls[c] += cost.failures;
+      if (!(cost.mean_cost > 0.0)) {
         throw InputError("train: the walks with k = " + formatNumber(o.k_candidates[c % ks]) +
                          " on " + std::string(toString(family)) + " measured no slip");
       }
-      log_sum += std::log(cell->mean_slip);
-      falls[c] += cell->falls + cell->start_failures + cell->diverged;
+      log_sum += std::log(cost.mean_cost);
     }
     scores[c] = std::exp(log_sum / static_cast<double>(g.families.size()));
     if (c % ks == 0 && finalists.size() > 1) {
       say(o.log,
           fmt::format("train:   model {}: {}", c / ks + 1, describe(finalists[c / ks].options())));
     }
-    say(o.log, fmt::format("train:   k = {}: geometric mean slip {:.4f}, {} falls",
+    say(o.log, fmt::format("train:   k = {}: geometric mean cost {:.4f}, {} falls",
                            o.k_candidates[c % ks], scores[c], falls[c]));
-    if (falls[c] < falls[best] || (falls[c] == falls[best] && scores[c] < scores[best])) {
-      best = c;
-    }
+    if (scores[c] < scores[best]) best = c;
   }
   const std::size_t learner = best / ks;
   SlipModelSelection selection;

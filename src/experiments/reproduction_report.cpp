@@ -245,7 +245,8 @@ void markdownShippedModel(std::ostream& md, const ReproductionRun& run) {
       p.command, p.samples, p.groups, p.data_digest);
   if (const auto& v = m.validation()) {
     md << fmt::format(
-        "Held-out over {} folds of whole `{}` groups, one of {} candidates validated: rmse {:.4f}, r² "
+        "Held-out over {} folds of whole `{}` groups, one of {} candidates validated: rmse {:.4f}, "
+        "r² "
         "{:.3f}, Spearman ρ {:.3f} (n = {}).\n",
         v->folds, v->group_by, v->candidates, v->quality.rmse, v->quality.r2, v->quality.spearman,
         v->quality.n);
@@ -257,7 +258,8 @@ void markdownShippedModel(std::ostream& md, const ReproductionRun& run) {
         std::find(k->candidates.begin(), k->candidates.end(), k->k) - k->candidates.begin());
     md << fmt::format(
         "It walks with k = {} (the weight of K4 in Q), chosen in training among k = {} by {} "
-        "walks per candidate over every family: geometric mean slip per stance {:.4f}.\n",
+        "walks per candidate over every family: geometric mean cost per walk {:.4f} (its mean slip "
+        "per stance, the failure slip for a fall).\n",
         k->k, fmt::join(k->candidates, ", "), k->walks, k->scores[best]);
   }
 }

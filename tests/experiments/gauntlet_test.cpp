@@ -35,6 +35,28 @@ GauntletWalk walkOf(const char* planner, double slip, bool fell = false,
   return w;
 }
 
+// Choosing by walking: a fall, a failed start, a divergence and a walk
+// without slip each cost the failure cost; other planners and families are
+// not counted.
+TEST(GauntletCellTest, WalkCostCountsEveryFailureAtTheFailureCost) {
+  std::vector<GauntletWalk> walks{walkOf("heuristic", 0.1), walkOf("heuristic", 0.3),
+                                  walkOf("heuristic", 0.2, true, FallCauseKind::kTipOver),
+                                  walkOf("nominal", 0.9)};
+  GauntletWalk start = walkOf("heuristic", std::nan(""));
+  start.start_failed = true;
+  walks.push_back(start);
+  GauntletWalk other = walkOf("heuristic", 5.0);
+  other.family = TerrainFamily::kRubble;
+  walks.push_back(other);
+  const GauntletWalkCost c = gauntletWalkCost(walks, TerrainFamily::kPits, "heuristic", 1.0);
+  EXPECT_EQ(c.walks, 4);
+  EXPECT_EQ(c.failures, 2);
+  EXPECT_DOUBLE_EQ(c.mean_cost, (0.1 + 0.3 + 1.0 + 1.0) / 4.0);
+  const GauntletWalkCost none = gauntletWalkCost(walks, TerrainFamily::kStairs, "heuristic", 1.0);
+  EXPECT_EQ(none.walks, 0);
+  EXPECT_TRUE(std::isnan(none.mean_cost));
+}
+
 TEST(GauntletCellTest, AggregatesByTheDocumentedRules) {
   std::vector<GauntletWalk> walks{walkOf("heuristic", 0.1), walkOf("heuristic", 0.3),
                                   walkOf("heuristic", 0.2, true, FallCauseKind::kFootInGap),

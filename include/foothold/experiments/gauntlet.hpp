@@ -21,10 +21,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "foothold/control/gait_params.hpp"
@@ -138,6 +140,18 @@ struct GauntletResult {
 /// Aggregates walks into the cell of (family, planner).
 [[nodiscard]] GauntletCell summariseGauntletCell(TerrainFamily family, const std::string& planner,
                                                  const std::vector<GauntletWalk>& walks);
+
+/// What the walks of one planner on one family cost, for choosing among
+/// planners by walking: a walk costs its mean slip per stance, or
+/// `failure_cost` when it fell, failed to start, diverged or measured no slip.
+struct GauntletWalkCost {
+  int walks = 0;
+  int failures = 0;                                             ///< walks that cost failure_cost
+  double mean_cost = std::numeric_limits<double>::quiet_NaN();  ///< NaN without walks
+};
+[[nodiscard]] GauntletWalkCost gauntletWalkCost(const std::vector<GauntletWalk>& walks,
+                                                TerrainFamily family, std::string_view planner,
+                                                double failure_cost);
 
 /// Writes DIR/gauntlet.csv, DIR/walks.csv and DIR/gauntlet.json atomically;
 /// `dir` must exist.

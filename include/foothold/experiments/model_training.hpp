@@ -57,16 +57,18 @@ struct ModelTrainingOptions {
   /// the final model walks every terrain family `k_walks` times per
   /// candidate of `k_candidates` (scenes and walks of the seed stream
   /// kTrainingSelection, disjoint from the collections' and the benchmark's),
-  /// and the candidate with the fewest falls, then the lowest geometric mean
-  /// over the families of the mean slip per stance, is recorded in the file
-  /// (SlipModel::selection()). 0 = no walks: the selector's default k.
+  /// and the candidate with the lowest geometric mean over the families of
+  /// the mean cost of a walk is recorded in the file (SlipModel::
+  /// selection()). A walk costs its mean slip per stance, or the families
+  /// protocol's failure_slip (1.0) when it fell, failed to start or
+  /// diverged. 0 = no walks: the selector's default k.
   int k_walks = 5;
   std::vector<double> k_candidates{1.0, 2.0, 4.0, 8.0, 16.0};
   /// When the settings are searched (`model` empty) and k_walks > 0, the
   /// ridge penalty is chosen by walking too: every candidate of the chosen
   /// basis (slipModelFinalists(), one per λ of the grid), fitted on
-  /// everything, walks with every k, and the (λ, k) pair with the fewest
-  /// falls, then the lowest geometric mean slip, is the model written.
+  /// everything, walks with every k, and the (λ, k) pair of the lowest
+  /// geometric mean cost is the model written.
   /// false: only the r² choice walks.
   bool walk_penalties = true;
   std::vector<std::string> inputs = defaultModelInputs();

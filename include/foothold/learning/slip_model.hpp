@@ -135,8 +135,9 @@ struct SlipModelValidation {
 struct SlipModelSelection {
   double k = 8.0;                  ///< the chosen weight [1/m], finite, ≥ 0
   std::vector<double> candidates;  ///< the weights walked, k among them
-  /// Per candidate: the geometric mean over the families of the mean slip
-  /// per stance of its walks (the lower the better).
+  /// Per candidate: the geometric mean over the families of the mean cost
+  /// of its walks, a walk's mean slip per stance or the failure slip when it
+  /// fell (the lower the better).
   std::vector<double> scores;
   std::size_t walks = 0;   ///< walks per candidate
   std::uint64_t seed = 0;  ///< of the scenes and walks
