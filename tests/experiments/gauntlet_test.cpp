@@ -35,29 +35,9 @@ GauntletWalk walkOf(const char* planner, double slip, bool fell = false,
   return w;
 }
 
-// Choosing by walking: a fall, a failed start, a divergence and a walk
-// without slip each cost the failure cost; other planners and families are
-// not counted.
-TEST(GauntletCellTest, WalkCostCountsEveryFailureAtTheFailureCost) {
-  std::vector<GauntletWalk> walks{walkOf("heuristic", 0.1), walkOf("heuristic", 0.3),
-                                  walkOf("heuristic", 0.2, true, FallCauseKind::kTipOver),
-                                  walkOf("nominal", 0.9)};
-  GauntletWalk start = walkOf("heuristic", std::nan(""));
-  start.start_failed = true;
-  walks.push_back(start);
-  GauntletWalk other = walkOf("heuristic", 5.0);
-  other.family = TerrainFamily::kRubble;
-  walks.push_back(other);
-  const GauntletWalkCost c = gauntletWalkCost(walks, TerrainFamily::kPits, "heuristic", 1.0);
-  EXPECT_EQ(c.walks, 4);
-  EXPECT_EQ(c.failures, 2);
-  EXPECT_DOUBLE_EQ(c.mean_cost, (0.1 + 0.3 + 1.0 + 1.0) / 4.0);
-  const GauntletWalkCost none = gauntletWalkCost(walks, TerrainFamily::kStairs, "heuristic", 1.0);
-  EXPECT_EQ(none.walks, 0);
-  EXPECT_TRUE(std::isnan(none.mean_cost));
-}
-
-TEST(GauntletCellTest, AggregatesByTheDocumentedRules) {
+// Four walks on pits of which one fell, one failed to start and one
+// diverged, and one of another planner.
+std::vector<GauntletWalk> mixedPitsWalks() {
   std::vector<GauntletWalk> walks{walkOf("heuristic", 0.1), walkOf("heuristic", 0.3),
                                   walkOf("heuristic", 0.2, true, FallCauseKind::kFootInGap),
                                   walkOf("nominal", 0.9)};
@@ -67,6 +47,27 @@ TEST(GauntletCellTest, AggregatesByTheDocumentedRules) {
   GauntletWalk diverged = walkOf("heuristic", std::nan(""));
   diverged.diverged = true;
   walks.push_back(diverged);
+  return walks;
+}
+
+// Choosing by walking: a fall, a failed start and a divergence each cost the
+// failure cost; other planners and families are not counted.
+TEST(GauntletCellTest, WalkCostCountsEveryFailureAtTheFailureCost) {
+  std::vector<GauntletWalk> walks = mixedPitsWalks();
+  GauntletWalk other = walkOf("heuristic", 5.0);
+  other.family = TerrainFamily::kRubble;
+  walks.push_back(other);
+  const GauntletWalkCost c = gauntletWalkCost(walks, TerrainFamily::kPits, "heuristic", 1.0);
+  EXPECT_EQ(c.walks, 5);
+  EXPECT_EQ(c.failures, 3);
+  EXPECT_DOUBLE_EQ(c.mean_cost, (0.1 + 0.3 + 1.0 + 1.0 + 1.0) / 5.0);
+  const GauntletWalkCost none = gauntletWalkCost(walks, TerrainFamily::kStairs, "heuristic", 1.0);
+  EXPECT_EQ(none.walks, 0);
+  EXPECT_TRUE(std::isnan(none.mean_cost));
+}
+
+TEST(GauntletCellTest, AggregatesByTheDocumentedRules) {
+  const std::vector<GauntletWalk> walks = mixedPitsWalks();
   const GauntletCell c = summariseGauntletCell(TerrainFamily::kPits, "heuristic", walks);
   EXPECT_EQ(c.runs, 5);
   EXPECT_EQ(c.falls, 1);
