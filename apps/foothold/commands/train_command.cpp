@@ -148,8 +148,8 @@ void addTrainCommand(CLI::App& app) {
       ->check(CLI::Range(0, kMaxPolicyRounds));
   sub->add_option("--k-walks", options->k_walks,
                   "Walks per terrain family and candidate k (1, 2, 4, 8, 16) that choose the "
-                  "weight k of K4 the model is used with (default 5; 0: no walks, the "
-                  "selector's default k = 8).")
+                  "weight k of K4 the model is used with, and its ridge penalty (default 5; 0: "
+                  "no walks, the r2 choice with the selector's default k = 8).")
       ->check(CLI::Range(0, 1000));
   CLI::Option* walk_penalties = sub->add_flag(
       "!--no-walk-penalties", options->walk_penalties,
