@@ -70,4 +70,23 @@ const std::atomic<bool>* InterruptFlag::flag() const noexcept {
   return &g_interrupt_flag;
 }
 
+std::vector<std::string> splitList(const std::string& text, const std::string& option) {
+  std::vector<std::string> items;
+  std::string item;
+  for (char c : text + ",") {
+    if (c == ',') {
+      const auto first = item.find_first_not_of(' ');
+      const auto last = item.find_last_not_of(' ');
+      if (first == std::string::npos) {
+        throw InputError(option + ": empty item in '" + text + "'");
+      }
+      items.push_back(item.substr(first, last - first + 1));
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  return items;
+}
+
 }  // namespace foothold::cli

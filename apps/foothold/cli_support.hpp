@@ -7,6 +7,7 @@
 #include <atomic>
 #include <csignal>
 #include <string>
+#include <vector>
 
 #include "foothold/core/number_list.hpp"
 #include "foothold/grid/grid.hpp"
@@ -26,6 +27,11 @@ enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitSim
 /// numbers beyond the double range (1e309) are bad input, whatever the option.
 /// Call after the options are declared, before parsing.
 void requireFiniteNumbers(CLI::App& app);
+
+/// The items of a comma-separated option value, each trimmed of spaces;
+/// InputError naming `option` on an empty item ("a,,b").
+[[nodiscard]] std::vector<std::string> splitList(const std::string& text,
+                                                 const std::string& option);
 
 // "x,y" and "x,y,z" options: parseVector2 / parseVector3 of
 // foothold/core/number_list.hpp, with the option's name in the message.

@@ -188,6 +188,7 @@ SlipModel chooseByWalking(const ModelTrainingOptions& o, const std::vector<SlipM
   g.walks = o.k_walks;
   g.seed = deriveSeed(o.seed, SeedStream::kTrainingSelection, 0);
   g.jobs = o.jobs;
+  g.families = o.families;
   const std::size_t ks = o.k_candidates.size();
   for (std::size_t m = 0; m < finalists.size(); ++m) {
     const auto shared = std::make_shared<const SlipModel>(finalists[m]);
@@ -279,6 +280,14 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
     }
   }
   o.validation.validate();
+  if (o.families.empty()) throw InputError("train: no terrain family");
+  for (std::size_t f = 0; f < o.families.size(); ++f) {
+    if (std::find(o.families.begin(), o.families.begin() + static_cast<std::ptrdiff_t>(f),
+                  o.families[f]) != o.families.begin() + static_cast<std::ptrdiff_t>(f)) {
+      throw InputError("train: terrain family " + std::string(toString(o.families[f])) +
+                       " given twice");
+    }
+  }
   const std::filesystem::path work =
       o.work_dir.empty() ? std::filesystem::path(o.out).replace_extension(".data") : o.work_dir;
   std::filesystem::create_directories(work);
@@ -291,6 +300,7 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
   for (CollectionStrategy strategy : o.sources) {
     CollectionProtocol protocol = defaultCollectionProtocol(strategy, o.quick);
     protocol.seed = o.seed;
+    protocol.families.families = o.families;
     if (strategy == CollectionStrategy::kFamilies) protocol.trials = familyTrials(o, protocol);
     const std::filesystem::path path =
         work / ("samples-" + std::string(toString(strategy)) + ".csv");
@@ -311,6 +321,7 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
     const auto t2 = Clock::now();
     CollectionProtocol protocol = defaultCollectionProtocol(CollectionStrategy::kFamilies, o.quick);
     protocol.seed = o.seed + static_cast<std::uint64_t>(round) + 1;
+    protocol.families.families = o.families;
     protocol.trials = familyTrials(o, protocol);
     protocol.policy = std::make_shared<const SlipModel>(result.model);
     const std::string name = "families-policy" + std::to_string(round + 1);

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "foothold/core/error.hpp"
+#include "foothold/learning/sample_set.hpp"
 #include "support/scratch_directory.hpp"
 
 namespace foothold {
@@ -23,19 +25,26 @@ SlipModelOptions hinge(double lambda) {
   return o;
 }
 
-TEST(ModelTraining, WalksEveryPenaltyOfTheChosenBasisWithEveryK) {
-  const ScratchDirectory dir;
+// A test-sized training into `dir`: four family trials, one walk per family
+// and candidate, two folds.
+ModelTrainingOptions tinyTraining(const ScratchDirectory& dir, std::ostringstream& log) {
   ModelTrainingOptions o;
   o.out = dir.path() / "model.json";
   o.sources = {CollectionStrategy::kFamilies};
   o.family_trials = 4;
-  o.grid = {hinge(0.1), hinge(1.0)};
-  o.k_candidates = {4.0, 8.0};
   o.k_walks = 1;
   o.validation.folds = 2;
   o.jobs = 2;
-  std::ostringstream log;
   o.log = &log;
+  return o;
+}
+
+TEST(ModelTraining, WalksEveryPenaltyOfTheChosenBasisWithEveryK) {
+  const ScratchDirectory dir;
+  std::ostringstream log;
+  ModelTrainingOptions o = tinyTraining(dir, log);
+  o.grid = {hinge(0.1), hinge(1.0)};
+  o.k_candidates = {4.0, 8.0};
   const ModelTrainingResult r = trainSlipModel(o);
   EXPECT_EQ(r.models_walked, 2U) << log.str();
   EXPECT_NE(log.str().find("walking 4 candidates"), std::string::npos) << log.str();
@@ -62,6 +71,35 @@ TEST(ModelTraining, WalksEveryPenaltyOfTheChosenBasisWithEveryK) {
   EXPECT_EQ(alone.models_walked, 1U) << log.str();
   EXPECT_EQ(loadSlipModel(o.out).options().ridge_lambda,
             alone.search->chosen().options.ridge_lambda);
+}
+
+TEST(ModelTraining, CollectsAndWalksOnlyTheFamiliesGiven) {
+  const ScratchDirectory dir;
+  std::ostringstream log;
+  ModelTrainingOptions o = tinyTraining(dir, log);
+  o.families = {TerrainFamily::kPits, TerrainFamily::kStairs};
+  o.model = hinge(1.0);
+  o.k_candidates = {8.0};
+  const ModelTrainingResult r = trainSlipModel(o);
+  EXPECT_EQ(r.groups, 4U) << log.str();
+  const SampleSet samples = loadSampleSet(dir.path() / "model.data" / "samples-families.csv", {});
+  const auto family = std::find(samples.label_names.begin(), samples.label_names.end(), "family");
+  ASSERT_NE(family, samples.label_names.end());
+  const auto column = static_cast<std::size_t>(family - samples.label_names.begin());
+  ASSERT_GT(samples.size(), 0U);
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    const std::string& name = samples.labels[s * samples.label_names.size() + column];
+    EXPECT_TRUE(name == "pits" || name == "stairs") << name;
+  }
+  // One walk per family given, and only those.
+  ASSERT_TRUE(loadSlipModel(o.out).selection().has_value());
+  EXPECT_EQ(loadSlipModel(o.out).selection()->walks, 2U);
+  EXPECT_NE(log.str().find("2 walks each (1 per family)"), std::string::npos) << log.str();
+
+  o.families = {TerrainFamily::kPits, TerrainFamily::kPits};
+  EXPECT_THROW((void)trainSlipModel(o), InputError);
+  o.families.clear();
+  EXPECT_THROW((void)trainSlipModel(o), InputError);
 }
 
 }  // namespace

@@ -60,25 +60,6 @@ std::string journalContext(const GauntletCommandOptions& o) {
   return context;
 }
 
-std::vector<std::string> splitList(const std::string& text, const std::string& option) {
-  std::vector<std::string> items;
-  std::string item;
-  for (char c : text + ",") {
-    if (c == ',') {
-      const auto first = item.find_first_not_of(' ');
-      const auto last = item.find_last_not_of(' ');
-      if (first == std::string::npos) {
-        throw InputError(option + ": empty item in '" + text + "'");
-      }
-      items.push_back(item.substr(first, last - first + 1));
-      item.clear();
-    } else {
-      item += c;
-    }
-  }
-  return items;
-}
-
 std::string number(double v, int digits) {
   return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "-";
 }

@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/model_training.hpp"
+#include "foothold/terrain/terrain_family.hpp"
 
 namespace foothold::cli {
 namespace {
@@ -27,6 +28,7 @@ struct TrainOptions {
   int jobs = 0;
   bool quick = false;
   std::size_t family_trials = 0;
+  std::string families;
   int policy_rounds = 0;
   int k_walks = 5;
   bool walk_penalties = true;
@@ -51,6 +53,7 @@ std::string commandLine(const TrainOptions& o) {
       o.out, o.seed, o.sources, o.folds, o.cv_seed);
   if (o.quick) line += " --quick";
   if (o.family_trials > 0) line += fmt::format(" --family-trials {}", o.family_trials);
+  if (!o.families.empty()) line += " --families " + o.families;
   if (o.policy_rounds > 0) line += fmt::format(" --policy-rounds {}", o.policy_rounds);
   if (o.k_walks != 5) line += fmt::format(" --k-walks {}", o.k_walks);
   if (o.basis.empty() && !o.walk_penalties) line += " --no-walk-penalties";
@@ -73,6 +76,11 @@ void runTrain(const TrainOptions& o) {
   options.jobs = o.jobs;
   options.quick = o.quick;
   options.family_trials = o.family_trials;
+  if (!o.families.empty()) {
+    options.families.clear();
+    for (const std::string& name : splitList(o.families, "--families"))
+      options.families.push_back(parseTerrainFamily(name));
+  }
   options.policy_rounds = o.policy_rounds;
   options.k_walks = o.k_walks;
   options.walk_penalties = o.walk_penalties;
@@ -141,6 +149,11 @@ void addTrainCommand(CLI::App& app) {
   sub->add_option("--family-trials", options->family_trials,
                   "Trials of the families collection (default 30 per family, 300).")
       ->check(atLeast(1));
+  sub->add_option("--families", options->families,
+                  "Comma-separated terrain families the collection walks and the choice by "
+                  "walking compares on (default: all of " +
+                      terrainFamilyNames() +
+                      "); leave one out to benchmark the model on terrain it never saw.");
   sub->add_option("--policy-rounds", options->policy_rounds,
                   "Rounds of on-policy collection: each walks the families collection again "
                   "with the model just fitted choosing the footholds, then fits again on "

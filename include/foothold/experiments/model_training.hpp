@@ -48,6 +48,11 @@ struct ModelTrainingOptions {
   std::vector<CollectionStrategy> sources{
       CollectionStrategy::kFamilies, CollectionStrategy::kRandom, CollectionStrategy::kPrimitives};
   std::size_t family_trials = 0;  ///< 0 = the protocol's default
+  /// Terrain families the families collections walk and the choice by
+  /// walking compares on (default all). A model trained without a family
+  /// can then be benchmarked on it, as on terrain nobody trained for
+  /// (docs/learning.md, "Families held out"). Non-empty, no repeats.
+  std::vector<TerrainFamily> families{kAllTerrainFamilies.begin(), kAllTerrainFamilies.end()};
   /// Rounds of on-policy collection after the first fit: in round r the
   /// model of round r − 1 chooses the footholds of a families collection of
   /// seed + r (the same number of trials), and the model is fitted again on
