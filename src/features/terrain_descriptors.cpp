@@ -115,6 +115,105 @@ inline double certaintyAt(const CertaintyGrid* certainty, int row, int col) noex
   return certainty == nullptr ? 0.0 : static_cast<double>((*certainty)(row, col));
 }
 
+// A sensor map has unknown cells, and one of them would make the window
+// means and the plane of every cell within 4 cells NaN: a single shadow
+// would hide up to 81 candidate footholds. So where a neighbourhood is
+// incomplete, the means and the plane are taken over its known cells,
+// provided at least half of them are known. Both paths call these for
+// exactly the cells whose complete-window result is NaN, so they still
+// agree bit for bit; a complete window never comes here.
+
+/// The six window means over the known cells (`height(di, dj)`: the height
+/// at that offset, NaN when unknown or off the map), level by level in the
+/// order of the complete sums; NaN for a level with fewer than half of its
+/// cells known.
+template <class Height>
+std::array<double, 6> partialWindowMeans(const Height& height, double zc) noexcept {
+  std::array<double, 6> out{};
+  double s = 0.0, a = 0.0;
+  int known = 0;
+  const int h = kHalfWidth[2];
+  for (int level = 0; level < 3; ++level) {
+    for (int di = -h; di <= h; ++di) {
+      for (int dj = -h; dj <= h; ++dj) {
+        if ((di == 0 && dj == 0) || sumLevel(di, dj) != level) continue;
+        const double z = height(di, dj);
+        if (std::isnan(z)) continue;
+        const double d = zc - z;
+        s += d;
+        a += std::fabs(d);
+        ++known;
+      }
+    }
+    const bool enough = 2.0 * known >= kOtherCells[level];
+    out[2 * level] = enough ? s / known : kNaN;
+    out[2 * level + 1] = enough ? a / known : kNaN;
+  }
+  return out;
+}
+
+/// {slope, plane_rms} of the least-squares plane through the known cells of
+/// the (2w+1)² window (the general normal equations: the known cells are
+/// not symmetric about the centre); NaN with fewer than half known.
+template <class Height>
+std::array<double, 2> partialPlane(const Height& height, double zc, int w,
+                                   double resolution) noexcept {
+  double n = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
+  double sd = 0.0, sxd = 0.0, syd = 0.0, sdd = 0.0;
+  for (int di = -w; di <= w; ++di) {
+    for (int dj = -w; dj <= w; ++dj) {
+      const double z = height(di, dj);
+      if (std::isnan(z)) continue;
+      const double x = dj * resolution;
+      const double y = di * resolution;
+      const double d = z - zc;
+      n += 1.0;
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      sxy += x * y;
+      syy += y * y;
+      sd += d;
+      sxd += x * d;
+      syd += y * d;
+      sdd += d * d;
+    }
+  }
+  const double cells = static_cast<double>((2 * w + 1) * (2 * w + 1));
+  if (!(2.0 * n >= cells)) return {kNaN, kNaN};
+  // Centred moments: the plane through the known cells' centroid.
+  const double mx = sx / n, my = sy / n, md = sd / n;
+  const double cxx = sxx - sx * mx, cyy = syy - sy * my, cxy = sxy - sx * my;
+  const double cxd = sxd - sx * md, cyd = syd - sy * md, cdd = sdd - sd * md;
+  const double det = cxx * cyy - cxy * cxy;
+  // More than half of a (2w+1)² window never lies on one line; kept as a guard.
+  if (!(det > 1e-9 * cxx * cyy)) return {kNaN, kNaN};
+  const double gx = (cyy * cxd - cxy * cyd) / det;
+  const double gy = (cxx * cyd - cxy * cxd) / det;
+  const double ss = cdd - gx * cxd - gy * cyd;
+  return {std::atan(std::sqrt(gx * gx + gy * gy)), std::sqrt((ss < 0.0 ? 0.0 : ss) / n)};
+}
+
+/// Where the centre is known but a complete-window result is NaN (an
+/// unknown or off-map cell in the window), the means and the plane over the
+/// known cells instead. `out[d * stride]` is descriptor d of the cell.
+template <class Height>
+void completeFromKnownCells(const Height& height, double zc, int w, double resolution, double* out,
+                            std::size_t stride) noexcept {
+  if (std::isnan(zc)) return;
+  if (std::isnan(out[idx(Descriptor::kK1Mean9x9) * stride])) {
+    const std::array<double, 6> means = partialWindowMeans(height, zc);
+    for (std::size_t d = 0; d < means.size(); ++d)
+      out[d * stride] = means[d];
+  }
+  if (std::isnan(out[idx(Descriptor::kSlope) * stride]) ||
+      std::isnan(out[idx(Descriptor::kPlaneRms) * stride])) {
+    const std::array<double, 2> plane = partialPlane(height, zc, w, resolution);
+    out[idx(Descriptor::kSlope) * stride] = plane[0];
+    out[idx(Descriptor::kPlaneRms) * stride] = plane[1];
+  }
+}
+
 void prepare(DescriptorWorkspace& ws, const TerrainDescriptorParams& p, double resolution) {
   if (ws.prepared_ && ws.resolution_ == resolution && ws.params_.foot_radius == p.foot_radius &&
       ws.params_.plane_half_width == p.plane_half_width &&
@@ -530,6 +629,8 @@ DescriptorVector computeDescriptors(const HeightGrid& map, const CertaintyGrid* 
     out[idx(Descriptor::kPlaneRms)] = std::sqrt((ss < 0.0 ? 0.0 : ss) / cells);
     out[idx(Descriptor::kSlope)] = std::atan(std::sqrt(gx * gx + gy * gy));
   }
+  completeFromKnownCells([&](int di, int dj) { return heightOrNaN(map, i + di, j + dj); }, zc,
+                         params.plane_half_width, res, out.data(), 1);
 
   // Edge distance: nearest cell within the search radius differing by more
   // than the threshold; the radius itself when there is none.
@@ -622,6 +723,9 @@ void computeDescriptorBlock(const HeightGrid& map, const CertaintyGrid* certaint
       const int j = first.col + c;
       if (g.contains({i, j})) {
         cert[c] = certaintyAt(certainty, i, j);
+        const double* zc = row.zc + c;
+        completeFromKnownCells([zc, width](int di, int dj) { return zc[di * width + dj]; }, *zc,
+                               ws.params_.plane_half_width, res, row.out + c, row.cols);
       } else {
         for (std::size_t d = 0; d < kCount; ++d)
           row.out[d * row.cols + c] = kNaN;

@@ -239,29 +239,39 @@ TEST(TerrainDescriptorsTest, UnknownHeightsAndBorders) {
     EXPECT_TRUE(std::isnan(centre[d])) << descriptorNames()[d];
   EXPECT_EQ(get(centre, D::kCertainty), 0.0);
 
-  // Unknown neighbour: window sums and the plane are NaN; drop, rise and the
-  // edge search skip it.
+  // Unknown neighbour: the means and the plane are over the known cells;
+  // drop, rise and the edge search skip it.
   const DescriptorVector next = computeDescriptors(map, nullptr, {10, 11});
-  EXPECT_TRUE(std::isnan(get(next, D::kK1Mean3x3)));
-  EXPECT_TRUE(std::isnan(get(next, D::kK2Mean9x9)));
-  EXPECT_TRUE(std::isnan(get(next, D::kSlope)));
-  EXPECT_TRUE(std::isnan(get(next, D::kPlaneRms)));
+  EXPECT_EQ(get(next, D::kK1Mean3x3), 0.0);
+  EXPECT_EQ(get(next, D::kK2Mean9x9), 0.0);
+  EXPECT_EQ(get(next, D::kSlope), 0.0);
+  EXPECT_EQ(get(next, D::kPlaneRms), 0.0);
   EXPECT_EQ(get(next, D::kDropFoot), 0.0);
   EXPECT_EQ(get(next, D::kRise30mm), 0.0);
   EXPECT_EQ(get(next, D::kEdgeDistance), 0.04);
-  // The 9 × 9 block misses the unknown cell 5 columns away, not the one 4 columns away.
-  const DescriptorVector far = computeDescriptors(map, nullptr, {10, 15});
-  EXPECT_NEAR(get(far, D::kK1Mean9x9), 0.0, kTol);
-  EXPECT_TRUE(std::isnan(get(computeDescriptors(map, nullptr, {10, 14}), D::kK1Mean9x9)));
+  // Beside the bump: 7 known cells of the 3 × 3 block, one of them 5 cm up.
+  const DescriptorVector beside = computeDescriptors(map, nullptr, {10, 19});
+  EXPECT_NEAR(get(beside, D::kK1Mean3x3), -0.05 / 8.0, kTol);
+  const DescriptorVector between = computeDescriptors(map, nullptr, {11, 21});
+  EXPECT_NEAR(get(between, D::kK1Mean3x3), -0.05 / 7.0, kTol);
+  EXPECT_NEAR(get(between, D::kK2Mean3x3), 0.05 / 7.0, kTol);
+  EXPECT_NEAR(get(between, D::kK2Mean5x5), 0.05 / 23.0, kTol);
   // The bump's neighbourhood: the unknown cell is skipped, the bump is not.
   const DescriptorVector bump = computeDescriptors(map, nullptr, {10, 20});
   EXPECT_NEAR(get(bump, D::kDropFoot), 0.05, kTol);
   EXPECT_EQ(get(bump, D::kEdgeDistance), kRes);
 
-  // Border and corner: cells outside the map are unknown.
+  // Border and corner: cells outside the map are unknown. On a border row
+  // more than half of every window is on the map; in a corner less.
+  const DescriptorVector border = computeDescriptors(map, nullptr, {0, 5});
+  EXPECT_EQ(get(border, D::kK1Mean3x3), 0.0);
+  EXPECT_EQ(get(border, D::kK2Mean9x9), 0.0);
+  EXPECT_EQ(get(border, D::kSlope), 0.0);
   const DescriptorVector corner = computeDescriptors(map, nullptr, {0, 0});
   EXPECT_TRUE(std::isnan(get(corner, D::kK1Mean3x3)));
+  EXPECT_TRUE(std::isnan(get(corner, D::kK2Mean9x9)));
   EXPECT_TRUE(std::isnan(get(corner, D::kSlope)));
+  EXPECT_TRUE(std::isnan(get(corner, D::kPlaneRms)));
   EXPECT_EQ(get(corner, D::kDrop30mm), 0.0);
   EXPECT_EQ(get(corner, D::kEdgeDistance), 0.04);
   // Off the map: all NaN, certainty included.
@@ -270,6 +280,59 @@ TEST(TerrainDescriptorsTest, UnknownHeightsAndBorders) {
     for (double x : v)
       EXPECT_TRUE(std::isnan(x));
   }
+}
+
+// The plane through the known cells of a tilted plane with holes is that
+// plane, for every cell whose window is at least half known.
+TEST(TerrainDescriptorsTest, PlaneThroughTheKnownCellsOfAPlaneWithHolesIsThePlane) {
+  std::mt19937 rng(kSeed + 7);
+  std::uniform_real_distribution<double> gradient(-0.6, 0.6), unit(0.0, 1.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    const double a = gradient(rng), b = gradient(rng);
+    HeightGrid map = makeMap(25, 25, [a, b](double x, double y) { return a * x + b * y + 0.01; });
+    for (double& z : map.values()) {
+      if (unit(rng) < 0.3) z = kNaN;
+    }
+    int checked = 0;
+    for (int i = 2; i < 23; ++i) {
+      for (int j = 2; j < 23; ++j) {
+        if (std::isnan(map(i, j))) continue;
+        int known = 0;
+        for (int di = -2; di <= 2; ++di)
+          for (int dj = -2; dj <= 2; ++dj)
+            known += std::isnan(map(i + di, j + dj)) ? 0 : 1;
+        const DescriptorVector v = computeDescriptors(map, nullptr, {i, j});
+        if (2 * known < 25) {
+          EXPECT_TRUE(std::isnan(get(v, D::kSlope))) << i << "," << j;
+          continue;
+        }
+        EXPECT_NEAR(get(v, D::kSlope), std::atan(std::hypot(a, b)), 1e-9) << i << "," << j;
+        EXPECT_NEAR(get(v, D::kPlaneRms), 0.0, 1e-7) << i << "," << j;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 100);
+  }
+}
+
+// A window mean needs at least half of its other cells known: 4 of the 3 × 3
+// block's 8, 12 of 24, 40 of 80.
+TEST(TerrainDescriptorsTest, WindowMeansNeedHalfOfTheirCellsKnown) {
+  HeightGrid map = makeMap(15, 15, [](double, double) { return 0.0; });
+  const auto hide = [&map](std::initializer_list<std::pair<int, int>> cells) {
+    for (auto [i, j] : cells)
+      map(7 + i, 7 + j) = kNaN;
+  };
+  hide({{-1, -1}, {-1, 0}, {-1, 1}, {0, -1}});  // 4 of 8 left
+  map(8, 8) = 0.02;
+  const DescriptorVector four = computeDescriptors(map, nullptr, {7, 7});
+  EXPECT_NEAR(get(four, D::kK1Mean3x3), -0.02 / 4.0, kTol);
+  EXPECT_NEAR(get(four, D::kK2Mean3x3), 0.02 / 4.0, kTol);
+  hide({{0, 1}});  // 3 of 8
+  EXPECT_TRUE(std::isnan(get(computeDescriptors(map, nullptr, {7, 7}), D::kK1Mean3x3)));
+  EXPECT_TRUE(std::isnan(get(computeDescriptors(map, nullptr, {7, 7}), D::kK2Mean3x3)));
+  // The 5 × 5 block still has 19 of its 24.
+  EXPECT_NEAR(get(computeDescriptors(map, nullptr, {7, 7}), D::kK2Mean5x5), 0.02 / 19.0, kTol);
 }
 
 TEST(TerrainDescriptorsTest, CertaintyComesFromTheGridAndIsZeroWhenUnknown) {
@@ -489,9 +552,10 @@ TEST(TerrainDescriptorsTest, ThreeByThreeMeansAreAnEighthOfK1AndK2) {
     for (int j = 0; j < map.cols(); ++j) {
       const DescriptorVector v = computeDescriptors(map, nullptr, {i, j});
       const double k1 = coefficientK1(map, {i, j}), k2 = coefficientK2(map, {i, j});
-      ASSERT_EQ(std::isnan(k1), std::isnan(get(v, D::kK1Mean3x3))) << i << "," << j;
-      ASSERT_EQ(std::isnan(k2), std::isnan(get(v, D::kK2Mean3x3))) << i << "," << j;
+      // K1 needs all eight neighbours; the mean only half of them.
       if (std::isnan(k1)) continue;
+      ASSERT_FALSE(std::isnan(get(v, D::kK1Mean3x3))) << i << "," << j;
+      ASSERT_FALSE(std::isnan(k2)) << i << "," << j;
       EXPECT_NEAR(8.0 * get(v, D::kK1Mean3x3), k1, 1e-15) << i << "," << j;
       EXPECT_NEAR(8.0 * get(v, D::kK2Mean3x3), k2, 1e-15) << i << "," << j;
       ++compared;

@@ -11,8 +11,11 @@
 // use them as columns. docs/features.md ("Descriptors") gives the exact
 // definitions, units and the rule for unknown (NaN) heights: a descriptor of
 // a cell whose height is unknown, or of a cell outside the map, is NaN;
-// unknown and off-map neighbours are skipped by the drop, rise and edge
-// searches and make the window sums and the plane fit NaN.
+// unknown and off-map neighbours are skipped: the drop, rise and edge
+// searches look at the known cells only, and the window means and the plane
+// fit are taken over the known cells of their window while at least half of
+// them are known (NaN otherwise), so that one shadow in a sensor map does not
+// hide every foothold around it.
 #pragma once
 
 #include <array>
