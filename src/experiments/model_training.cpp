@@ -20,6 +20,7 @@
 #include "foothold/harness/experiment_seeds.hpp"
 #include "foothold/harness/progress_line.hpp"
 #include "foothold/learning/sample_set.hpp"
+#include "foothold/robot/leg_id.hpp"
 
 namespace foothold {
 namespace {
@@ -72,6 +73,15 @@ void learnFromFiles(const ModelTrainingOptions& o, const std::vector<std::filesy
   say(o.log, fmt::format("train: {} samples ({} failures, {} left out with an unknown input) "
                          "from {} trials",
                          result.samples, result.failures, data.dropped_non_finite, result.groups));
+  result.step_shared_slip = stepSharedSlip(files);
+  if (result.step_shared_slip && std::isfinite(result.step_shared_slip->intraclass_correlation)) {
+    const SharedVariance& shared = *result.step_shared_slip;
+    say(o.log, fmt::format("train: the feet of one step share {:.0f} % of the slip variance "
+                           "(intraclass correlation over {} steps; a foot's slip correlates "
+                           "{:.2f} with the other feet's mean)",
+                           100.0 * shared.intraclass_correlation, shared.groups,
+                           shared.others_correlation));
+  }
   // (options, validation) of every model to fit, the first the chosen one.
   std::vector<std::pair<SlipModelOptions, SlipModelValidation>> fits;
   if (o.model) {
@@ -125,6 +135,53 @@ std::vector<std::string> defaultModelInputs() {
   }
   inputs.emplace_back("K3");
   return inputs;
+}
+
+std::optional<SharedVariance> stepSharedSlip(const std::vector<std::filesystem::path>& files) {
+  std::vector<double> slips;
+  std::vector<std::size_t> steps;
+  // Each step's tripod (0 or 1), by its number in `steps`.
+  std::vector<int> tripods;
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    const SampleSet set = loadSampleSet(files[f], {});
+    const std::size_t width = set.label_names.size();
+    const std::size_t trial = labelColumn(set, "trial");
+    const std::size_t stance = labelColumn(set, "stance");
+    const std::size_t leg = labelColumn(set, "leg");
+    if (trial == width || stance == width || leg == width) continue;
+    // Stances are in walk order within a trial, so a step's three are
+    // adjacent: a new number whenever (trial, step) changes.
+    std::string last_trial;
+    long last_step = -1;
+    for (std::size_t s = 0; s < set.size(); ++s) {
+      const std::string* row = set.labels.data() + s * width;
+      const std::optional<int> l = legFromName(row[leg]);
+      std::size_t parsed = 0;
+      long index = -1;
+      try {
+        index = std::stol(row[stance], &parsed);
+      } catch (const std::exception&) {
+        parsed = 0;
+      }
+      if (!l || parsed != row[stance].size() || index < 0) {
+        throw InputError(files[f].string() + ": sample " + std::to_string(s) +
+                         " has no valid stance index and leg ('" + row[stance] + "', '" + row[leg] +
+                         "')");
+      }
+      const long step = index / 3;
+      if (steps.empty() || row[trial] != last_trial || step != last_step) {
+        tripods.push_back(tripodGroupOf(*l));
+        last_trial = row[trial];
+        last_step = step;
+      } else if (tripods.back() != tripodGroupOf(*l)) {
+        return std::nullopt;
+      }
+      steps.push_back(tripods.size() - 1);
+      slips.push_back(set.samples[s].slip);
+    }
+  }
+  if (slips.empty()) return std::nullopt;
+  return sharedVariance(slips, steps);
 }
 
 std::string fileDigest(const std::vector<std::filesystem::path>& files) {

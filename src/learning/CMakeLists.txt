@@ -2,7 +2,7 @@ foothold_add_module(learning
   SOURCES cross_validation.cpp decision_surface.cpp decision_surface_json.cpp
           discretiser.cpp hyperparameter_search.cpp polynomial_basis.cpp prediction_quality.cpp
           sample_set.cpp slip_model.cpp slip_model_json.cpp slip_model_search.cpp coefficient_id.cpp
-          learning_curve.cpp tree_ensemble.cpp tree_ensemble_growth.cpp
+          learning_curve.cpp shared_variance.cpp tree_ensemble.cpp tree_ensemble_growth.cpp
   DEPENDS foothold::features Eigen3::Eigen
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 # As in the features module: -ffp-contract=off keeps a·b + c as two rounded

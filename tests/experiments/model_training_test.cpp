@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "foothold/core/error.hpp"
 #include "foothold/learning/sample_set.hpp"
@@ -47,6 +50,9 @@ TEST(ModelTraining, WalksEveryPenaltyOfTheChosenBasisWithEveryK) {
   o.k_candidates = {4.0, 8.0};
   const ModelTrainingResult r = trainSlipModel(o);
   EXPECT_EQ(r.models_walked, 2U) << log.str();
+  ASSERT_TRUE(r.step_shared_slip.has_value());
+  EXPECT_GT(r.step_shared_slip->groups, 0U);
+  EXPECT_NE(log.str().find("the feet of one step share"), std::string::npos) << log.str();
   EXPECT_NE(log.str().find("walking 4 candidates"), std::string::npos) << log.str();
   EXPECT_NE(log.str().find("model 2: hinge, 2 knots, lambda "), std::string::npos) << log.str();
   // The file is one of the two fits, with its own validation and the k it walked best with.
@@ -100,6 +106,47 @@ TEST(ModelTraining, CollectsAndWalksOnlyTheFamiliesGiven) {
   EXPECT_THROW((void)trainSlipModel(o), InputError);
   o.families.clear();
   EXPECT_THROW((void)trainSlipModel(o), InputError);
+}
+
+void writeText(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+// The step groups of stepSharedSlip: stances 3s..3s+2 of one trial, checked
+// against the shared variance of the same slips grouped by hand.
+TEST(StepSharedSlip, GroupsTheStancesOfEachStepOfEachWalk) {
+  const ScratchDirectory dir;
+  const std::filesystem::path walks = dir.path() / "walks.csv";
+  writeText(walks,
+            "K1,K2,K3,K4,slip,trial,leg,stance\n"
+            "0,0,0,0,0.10,0,RF,6\n0,0,0,0,0.12,0,LM,7\n0,0,0,0,0.11,0,RR,8\n"
+            "0,0,0,0,0.40,0,LF,9\n0,0,0,0,0.30,0,LR,11\n"
+            "0,0,0,0,0.05,1,RF,6\n0,0,0,0,0.07,1,LM,7\n0,0,0,0,0.02,1,RR,8\n"
+            "0,0,0,0,0.90,1,LF,9\n");
+  const std::filesystem::path primitives = dir.path() / "primitives.csv";
+  writeText(primitives, "K1,K2,K3,K4,slip,trial,leg\n0,0,0,0,0.5,0,RF\n0,0,0,0,0.6,0,LM\n");
+  const std::optional<SharedVariance> shared = stepSharedSlip({walks, primitives});
+  ASSERT_TRUE(shared.has_value());
+  const std::vector<double> slips{0.10, 0.12, 0.11, 0.40, 0.30, 0.05, 0.07, 0.02, 0.90};
+  const std::vector<std::size_t> steps{0, 0, 0, 1, 1, 2, 2, 2, 3};
+  const SharedVariance expected = sharedVariance(slips, steps);
+  EXPECT_EQ(shared->groups, 3U);  // the last step has one stance
+  EXPECT_EQ(shared->samples, 8U);
+  EXPECT_EQ(shared->intraclass_correlation, expected.intraclass_correlation);
+  EXPECT_EQ(shared->others_correlation, expected.others_correlation);
+  EXPECT_TRUE(std::isfinite(shared->intraclass_correlation));
+
+  // A file without stance indices has no steps.
+  EXPECT_FALSE(stepSharedSlip({primitives}).has_value());
+  // Stances of both tripods in one step: not a tripod gait's numbering.
+  const std::filesystem::path mixed = dir.path() / "mixed.csv";
+  writeText(mixed, "K1,K2,K3,K4,slip,trial,leg,stance\n0,0,0,0,0.1,0,RF,6\n0,0,0,0,0.2,0,LF,7\n");
+  EXPECT_FALSE(stepSharedSlip({mixed}).has_value());
+  const std::filesystem::path bad = dir.path() / "bad.csv";
+  writeText(bad, "K1,K2,K3,K4,slip,trial,leg,stance\n0,0,0,0,0.1,0,RF,6x\n");
+  EXPECT_THROW((void)stepSharedSlip({bad}), InputError);
+  writeText(bad, "K1,K2,K3,K4,slip,trial,leg,stance\n0,0,0,0,0.1,0,XX,6\n");
+  EXPECT_THROW((void)stepSharedSlip({bad}), InputError);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "foothold/harness/collection_protocol.hpp"
+#include "foothold/learning/shared_variance.hpp"
 #include "foothold/learning/slip_model.hpp"
 #include "foothold/learning/slip_model_search.hpp"
 
@@ -101,6 +102,8 @@ struct ModelTrainingResult {
   double learning_time = 0.0;             ///< [s]
   double selection_time = 0.0;            ///< [s] walking the learners and k candidates
   std::size_t models_walked = 0;          ///< fitted models compared by walking (0: no walks)
+  /// How much of the slip the feet of one step share (stepSharedSlip).
+  std::optional<SharedVariance> step_shared_slip;
 };
 
 /// Runs the pipeline and writes the model atomically. InputError for bad
@@ -114,6 +117,17 @@ struct ModelTrainingResult {
 [[nodiscard]] SampleSet poolTrainingSamples(const std::vector<std::filesystem::path>& files,
                                             const std::vector<std::string>& sources,
                                             const std::vector<std::string>& inputs);
+
+/// The share of the slip variance that the stances of one step have in
+/// common (learning/shared_variance.hpp), over the stances of the sample
+/// files: a step is the three stances of one tripod that `collect` numbers
+/// 3s, 3s + 1 and 3s + 2 in a walk (the `stance` column, in file, trial and
+/// step). A file without the columns `trial`, `stance` and `leg` (the
+/// primitives strategy) is left out; nullopt when none is left or a step's
+/// stances are not of one tripod. InputError on a stance or leg field that
+/// is not one.
+[[nodiscard]] std::optional<SharedVariance> stepSharedSlip(
+    const std::vector<std::filesystem::path>& files);
 
 /// FNV-1a (64 bit) over the bytes of `files` in order, as 16 hex digits.
 [[nodiscard]] std::string fileDigest(const std::vector<std::filesystem::path>& files);
