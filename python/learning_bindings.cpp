@@ -23,6 +23,7 @@
 #include "foothold/learning/discretiser.hpp"
 #include "foothold/learning/hyperparameter_search.hpp"
 #include "foothold/learning/sample_set.hpp"
+#include "foothold/learning/shared_variance.hpp"
 #include "foothold/learning/slip_model.hpp"
 
 namespace foothold::python {
@@ -583,6 +584,19 @@ void bindLearning(py::module_& m) {
       },
       py::arg("path"),
       "A SlipModel or a Surface, by the file's kind (as --planner FILE reads it).");
+  // The Python wrapper (foothold.shared_variance) numbers any group labels.
+  m.def(
+      "_shared_variance",
+      [](const std::vector<double>& values, const std::vector<std::size_t>& group_ids) {
+        const SharedVariance s = sharedVariance(values, group_ids);
+        py::dict d;
+        d["intraclass_correlation"] = s.intraclass_correlation;
+        d["others_correlation"] = s.others_correlation;
+        d["groups"] = s.groups;
+        d["samples"] = s.samples;
+        return d;
+      },
+      py::arg("values"), py::arg("group_ids"));
 }
 
 }  // namespace foothold::python

@@ -68,6 +68,7 @@ __all__ = [
     "load_model",
     "scan",
     "scene",
+    "shared_variance",
     "terrain",
     "terrain_families",
     "terrain_kinds",
@@ -145,6 +146,25 @@ class Walk:
             f"{s['sim_time_s']:.2f} s, distance {s['distance_m']:.3f} m, mean slip "
             f"{s['mean_slip']} over {s['slip_samples']} stances>"
         )
+
+
+def shared_variance(values, groups):
+    """The share of the variance of `values` that their groups have in common.
+
+    values: numbers; groups: one label per value (any hashable: a step's id,
+    a trial's name). Returns a dict: intraclass_correlation (ICC(1) of the
+    one-way analysis of variance, the estimated fraction common to a group),
+    others_correlation (of each value with the mean of its group's others),
+    groups and samples (groups of one value are left out). As `foothold
+    train` reports for the feet of one step; see docs/learning.md.
+    """
+    values = _np.asarray(values, dtype=_np.float64).ravel()
+    groups = list(groups)
+    if len(groups) != len(values):
+        raise ValueError(f"shared_variance: {len(values)} values but {len(groups)} group labels")
+    numbers = {}
+    ids = [numbers.setdefault(g, len(numbers)) for g in groups]
+    return _foothold._shared_variance(values.tolist(), ids)
 
 
 def walk(

@@ -128,3 +128,15 @@ def test_learning_errors_raise_input_error(samples, tmp_path):
         foothold.learn(samples, "K1,K2", folds=0).predict({"K1": np.zeros(3)})
     with pytest.raises(foothold.InputError, match="missing.json"):
         foothold.load_model(tmp_path / "missing.json")
+
+
+def test_shared_variance_of_groups_computed_by_hand():
+    # Means 2 and 6 about 4: ICC (16 - 2) / (16 + 2); the others' means 3, 1, 7, 5 correlate 0.6.
+    s = foothold.shared_variance([1.0, 3.0, 5.0, 7.0, 9.0], ["a", "a", "b", "b", "alone"])
+    assert s["groups"] == 2 and s["samples"] == 4
+    assert s["intraclass_correlation"] == pytest.approx(7.0 / 9.0, abs=1e-15)
+    assert s["others_correlation"] == pytest.approx(0.6, abs=1e-15)
+    with pytest.raises(ValueError):
+        foothold.shared_variance([1.0, float("nan")], [0, 0])
+    with pytest.raises(ValueError):
+        foothold.shared_variance([1.0, 2.0], [0])
