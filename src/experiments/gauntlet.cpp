@@ -16,6 +16,7 @@
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/fig7_evaluation.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
+#include "foothold/experiments/gauntlet_comparison.hpp"
 #include "foothold/grid/map_io.hpp"
 #include "foothold/harness/experiment_seeds.hpp"
 #include "foothold/harness/parallel_trials.hpp"
@@ -276,6 +277,8 @@ void writeGauntlet(const GauntletResult& r, const std::filesystem::path& dir) {
       out << ',' << c.diverged << '\n';
     }
   });
+  const GauntletComparisons comparisons = compareGauntletPlanners(r, kGauntletReferencePlanner);
+  if (!comparisons.means.empty()) writeGauntletComparisons(comparisons, dir / "comparison.csv");
   writeFileAtomically(dir / "walks.csv", [&](std::ostream& out) {
     out << "family,planner,walk,scene_seed,walk_seed,outcome,fall_cause,fall_leg,fall_time,"
            "mean_slip,slip_samples,heading_error_deg,distance,steps_not_achievable,sim_time,"
@@ -442,7 +445,11 @@ std::vector<std::string> writeGauntletReport(const GauntletResult& r,
         "stand up at its start counts as a start failure; a fall is counted by its cause "
         "(docs/gauntlet.md).\n\n";
   if (bars) md << "![mean slip and falls per family](gauntlet.png)\n\n";
-  md << gauntletTableMarkdown(r) << "\n## The families (scene 0 of each)\n\n";
+  md << gauntletTableMarkdown(r) << '\n';
+  const std::string comparison =
+      gauntletComparisonMarkdown(compareGauntletPlanners(r, kGauntletReferencePlanner));
+  if (!comparison.empty()) md << comparison << '\n';
+  md << "## The families (scene 0 of each)\n\n";
   for (const auto& [f, drawn] : pictures) {
     const FamilyScene scene =
         generateFamilyScene(f, deriveSeed(r.seed, SeedStream::kGauntletTerrain, 0));

@@ -17,6 +17,7 @@
 #include "foothold/core/angles.hpp"
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/experiments/gauntlet_comparison.hpp"
 #include "foothold/harness/parallel_trials.hpp"
 #include "foothold/harness/progress_line.hpp"
 #include "foothold/harness/result_json.hpp"
@@ -448,7 +449,9 @@ void markdownBenchmarkAndFiles(std::ostream& md, const ReproductionRun& run) {
               run.shipped_model ? fmt::format("`{}`", run.shipped_model_path.filename().string())
                                 : std::string("not found (see Problems)"))
        << image(out, "gauntlet/gauntlet.png", "terrain-family benchmark") << "\n"
-       << gauntletTableMarkdown(*gauntlet) << "\n";
+       << gauntletTableMarkdown(*gauntlet) << "\n"
+       << gauntletComparisonMarkdown(compareGauntletPlanners(*gauntlet, kGauntletReferencePlanner),
+                                     3);
   }
   md << "## Problems\n\n";
   if (run.problems.empty()) md << "None.\n";

@@ -22,6 +22,7 @@
 #include "foothold/core/error.hpp"
 #include "foothold/core/text_file.hpp"
 #include "foothold/experiments/gauntlet.hpp"
+#include "foothold/experiments/gauntlet_comparison.hpp"
 #include "foothold/harness/progress_line.hpp"
 #include "foothold/robot/hexapod_yaml.hpp"
 #include "foothold/sim/simulation_yaml.hpp"
@@ -138,6 +139,13 @@ void runGauntletCommand(const GauntletCommandOptions& o) {
                              toString(c.family), c.planner, c.runs, c.falls, c.start_failures,
                              number(c.mean_slip, 4), number(c.std_slip, 4),
                              number(c.mean_abs_heading_error_deg, 1), c.steps_not_achievable);
+  }
+  const GauntletComparisons comparisons = compareGauntletPlanners(r, kGauntletReferencePlanner);
+  for (const GauntletMeanRatio& m : comparisons.means) {
+    std::cout << fmt::format(
+        "gauntlet: {} against {}: mean slip ratio {} over {} families (95 % interval {}-{})\n",
+        m.planner, comparisons.reference, number(m.mean_ratio, 2), m.families, number(m.low, 2),
+        number(m.high, 2));
   }
   if (!plots.tool) std::cout << "no figures: " << plots.problem << '\n';
   for (const std::string& p : problems)
