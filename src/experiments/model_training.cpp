@@ -41,6 +41,18 @@ std::size_t labelColumn(const SampleSet& set, std::string_view name) {
                                      : static_cast<std::size_t>(it - set.label_names.begin());
 }
 
+// The index of the first item equal to an earlier one, or items.size().
+template <typename T>
+std::size_t firstRepeat(const std::vector<T>& items) {
+  for (std::size_t i = 1; i < items.size(); ++i) {
+    if (std::find(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(i), items[i]) !=
+        items.begin() + static_cast<std::ptrdiff_t>(i)) {
+      return i;
+    }
+  }
+  return items.size();
+}
+
 void say(std::ostream* log, const std::string& line) {
   if (log != nullptr) *log << line << '\n' << std::flush;
 }
@@ -315,6 +327,10 @@ SlipModel chooseByWalking(const ModelTrainingOptions& o, const std::vector<SlipM
 ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
   if (o.out.empty()) throw InputError("train: no output file");
   if (o.sources.empty()) throw InputError("train: no data source");
+  if (const std::size_t i = firstRepeat(o.sources); i < o.sources.size()) {
+    throw InputError("train: data source " + std::string(toString(o.sources[i])) +
+                     " given twice (its samples would be pooled twice)");
+  }
   if (o.jobs < 0) throw InputError("train: jobs must be >= 0 (0 = one per core)");
   if (o.policy_rounds < 0 || o.policy_rounds > kMaxPolicyRounds) {
     throw InputError("train: policy rounds " + std::to_string(o.policy_rounds) +
@@ -338,12 +354,9 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
   }
   o.validation.validate();
   if (o.families.empty()) throw InputError("train: no terrain family");
-  for (std::size_t f = 0; f < o.families.size(); ++f) {
-    if (std::find(o.families.begin(), o.families.begin() + static_cast<std::ptrdiff_t>(f),
-                  o.families[f]) != o.families.begin() + static_cast<std::ptrdiff_t>(f)) {
-      throw InputError("train: terrain family " + std::string(toString(o.families[f])) +
-                       " given twice");
-    }
+  if (const std::size_t f = firstRepeat(o.families); f < o.families.size()) {
+    throw InputError("train: terrain family " + std::string(toString(o.families[f])) +
+                     " given twice");
   }
   const std::filesystem::path work =
       o.work_dir.empty() ? std::filesystem::path(o.out).replace_extension(".data") : o.work_dir;

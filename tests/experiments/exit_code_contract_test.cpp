@@ -64,6 +64,8 @@ TEST_F(ExitCodeContract, EveryBadValueIsExitTwoWithTheToolsErrorLine) {
       {"train --families pits,nowhere --out OUT.json", "nowhere"},
       {"train --families pits,,stairs --out OUT.json", "--families"},
       {"train --families pits,stairs,pits --out OUT.json", "pits given twice"},
+      {"train --sources families,,random --out OUT.json", "--sources: empty item"},
+      {"train --sources families,random,families --out OUT.json", "families given twice"},
       {"score --map MAP --selector heuristic --nominal 0.2,0.2 --k 4 --out OUT.csv", "--k"},
       {"score --map MAP --selector heuristic --nominal 0.2,0.2 --min-certainty 3 --out OUT.csv",
        "--certainty"},

@@ -104,6 +104,10 @@ TEST(ModelTraining, CollectsAndWalksOnlyTheFamiliesGiven) {
 
   o.families = {TerrainFamily::kPits, TerrainFamily::kPits};
   EXPECT_THROW((void)trainSlipModel(o), InputError);
+  o.families = {TerrainFamily::kPits};
+  o.sources = {CollectionStrategy::kFamilies, CollectionStrategy::kFamilies};
+  EXPECT_THROW((void)trainSlipModel(o), InputError);
+  o.sources = {CollectionStrategy::kFamilies};
   o.families.clear();
   EXPECT_THROW((void)trainSlipModel(o), InputError);
 }

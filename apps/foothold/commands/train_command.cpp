@@ -9,7 +9,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include "cli_support.hpp"
@@ -85,10 +84,8 @@ void runTrain(const TrainOptions& o) {
   options.k_walks = o.k_walks;
   options.walk_penalties = o.walk_penalties;
   options.sources.clear();
-  std::stringstream in(o.sources);
-  std::string item;
-  while (std::getline(in, item, ','))
-    options.sources.push_back(parseCollectionStrategy(item));
+  for (const std::string& name : splitList(o.sources, "--sources"))
+    options.sources.push_back(parseCollectionStrategy(name));
   options.grid.clear();
   if (o.learners != "boosted-trees") options.grid = defaultSlipModelGrid();
   if (o.learners != "ridge") {
