@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/core/fnv1a.hpp"
 
@@ -125,6 +126,30 @@ void CollectionProtocol::validate() const {
     }
     for (double y : p.yaws_deg)
       require(std::isfinite(y), "a primitive yaw is not finite");
+    // A repeat would sweep the same primitives twice and weigh them double.
+    const auto yaw_in_turn = [](double y) {
+      const double r = std::fmod(y, 360.0);
+      return r < 0.0 ? r + 360.0 : r;
+    };
+    for (std::size_t a = 0; a < p.heights.size(); ++a) {
+      for (std::size_t b = a + 1; b < p.heights.size(); ++b) {
+        require(p.heights[a] != p.heights[b],
+                "primitive height " + formatNumber(p.heights[a]) + " m is listed twice");
+      }
+    }
+    for (std::size_t a = 0; a < p.yaws_deg.size(); ++a) {
+      for (std::size_t b = a + 1; b < p.yaws_deg.size(); ++b) {
+        require(yaw_in_turn(p.yaws_deg[a]) != yaw_in_turn(p.yaws_deg[b]),
+                "primitive yaws " + formatNumber(p.yaws_deg[a]) + " and " +
+                    formatNumber(p.yaws_deg[b]) + " deg are the same yaw");
+      }
+    }
+    for (std::size_t a = 0; a < p.kinds.size(); ++a) {
+      for (std::size_t b = a + 1; b < p.kinds.size(); ++b) {
+        require(p.kinds[a] != p.kinds[b],
+                "primitive kind " + std::string(toString(p.kinds[a])) + " is listed twice");
+      }
+    }
     require(finitePositive(p.footprint_radius) && p.footprint_radius <= 0.1,
             "primitives.footprint_radius must be in (0, 0.1] m");
     require(finitePositive(p.distance) && p.distance <= 0.5,

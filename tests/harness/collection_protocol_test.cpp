@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foothold/core/error.hpp"
+#include "support/collection_test_support.hpp"
 
 namespace foothold {
 namespace {
@@ -115,6 +116,36 @@ TEST(CollectionProtocol, APolicyModelIsNamedByItsDigestAndOnlyForFamilies) {
   CollectionProtocol primitives = defaultCollectionProtocol(CollectionStrategy::kPrimitives);
   primitives.policy = one;
   EXPECT_THROW(primitives.validate(), InputError);
+}
+
+// A height, yaw or kind given twice would sweep the same primitives twice.
+TEST(CollectionProtocol, PrimitiveSweepValuesAreDistinct) {
+  const auto expectError = [](auto change, const std::string& words) {
+    testing_support::expectProtocolError(CollectionStrategy::kPrimitives, change, words);
+  };
+  expectError(
+      [](CollectionProtocol& p) {
+        p.primitives.heights = {0.0, 0.01, 0.01};
+      },
+      "height 0.01 m is listed twice");
+  expectError(
+      [](CollectionProtocol& p) {
+        p.primitives.yaws_deg = {0.0, 90.0, 360.0};
+      },
+      "yaws 0 and 360 deg are the same yaw");
+  expectError(
+      [](CollectionProtocol& p) {
+        p.primitives.yaws_deg = {-90.0, 270.0};
+      },
+      "the same yaw");
+  expectError(
+      [](CollectionProtocol& p) {
+        p.primitives.kinds = {p.primitives.kinds.front(), p.primitives.kinds.front()};
+      },
+      "is listed twice");
+  CollectionProtocol fine = defaultCollectionProtocol(CollectionStrategy::kPrimitives);
+  fine.primitives.yaws_deg = {0.0, 45.0, 359.0};
+  EXPECT_NO_THROW(fine.validate());
 }
 
 }  // namespace

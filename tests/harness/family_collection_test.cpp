@@ -52,15 +52,8 @@ TEST(FamilyStrategy, TrialsCycleThroughTheFamilies) {
 }
 
 TEST(FamilyStrategy, ValidationNamesTheBadValue) {
-  auto expectError = [](auto change, const std::string& words) {
-    CollectionProtocol p = defaultCollectionProtocol(CollectionStrategy::kFamilies);
-    change(p);
-    try {
-      p.validate();
-      ADD_FAILURE() << "no error for " << words;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
-    }
+  const auto expectError = [](auto change, const std::string& words) {
+    testing_support::expectProtocolError(CollectionStrategy::kFamilies, change, words);
   };
   expectError([](CollectionProtocol& p) { p.families.families.clear(); }, "families is empty");
   expectError(

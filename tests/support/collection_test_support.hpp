@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "foothold/core/error.hpp"
 #include "foothold/harness/collection_protocol.hpp"
 #include "support/cli_runner.hpp"
 #include "support/scratch_directory.hpp"
@@ -34,6 +35,20 @@ inline std::string readFile(const fs::path& path) {
 
 using test_support::CliResult;
 using test_support::runCli;
+
+/// Expects the default protocol of `strategy`, after `change(protocol)`, to
+/// fail validation with an InputError whose message contains `words`.
+template <typename Change>
+void expectProtocolError(CollectionStrategy strategy, Change change, const std::string& words) {
+  CollectionProtocol p = defaultCollectionProtocol(strategy);
+  change(p);
+  try {
+    p.validate();
+    ADD_FAILURE() << "no error for " << words;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+}
 
 /// A random-strategy protocol of `trials` short walks (0.12 m: three body steps).
 inline CollectionProtocol smallRandomProtocol(std::size_t trials, std::uint64_t seed = 7) {
