@@ -14,6 +14,7 @@
 #include "foothold/core/atomic_file.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/core/first_repeat.hpp"
 #include "foothold/experiments/fig7_evaluation.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/experiments/gauntlet_comparison.hpp"
@@ -101,20 +102,15 @@ void GauntletOptions::validate() const {
       throw InputError("gauntlet: planner " + p.name + " needs a decision surface or a model");
     }
   }
-  for (std::size_t a = 0; a < planners.size(); ++a) {
-    for (std::size_t b = a + 1; b < planners.size(); ++b) {
-      if (planners[a].name == planners[b].name) {
-        throw InputError("gauntlet: planner " + planners[a].name + " is listed twice");
-      }
-    }
+  const RepeatedItem planner = firstRepeat(
+      planners,
+      [](const GauntletPlanner& a, const GauntletPlanner& b) { return a.name == b.name; });
+  if (planner.again < planners.size()) {
+    throw InputError("gauntlet: planner " + planners[planner.again].name + " is listed twice");
   }
-  for (std::size_t a = 0; a < families.size(); ++a) {
-    for (std::size_t b = a + 1; b < families.size(); ++b) {
-      if (families[a] == families[b]) {
-        throw InputError("gauntlet: family " + std::string(toString(families[a])) +
-                         " is listed twice");
-      }
-    }
+  if (const RepeatedItem family = firstRepeat(families); family.again < families.size()) {
+    throw InputError("gauntlet: family " + std::string(toString(families[family.again])) +
+                     " is listed twice");
   }
   gait.validate();
   sim.validate();

@@ -13,6 +13,7 @@
 
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/core/first_repeat.hpp"
 #include "foothold/core/fnv1a.hpp"
 #include "foothold/experiments/fig7_pipeline.hpp"
 #include "foothold/experiments/gauntlet.hpp"
@@ -39,18 +40,6 @@ std::size_t labelColumn(const SampleSet& set, std::string_view name) {
   const auto it = std::find(set.label_names.begin(), set.label_names.end(), name);
   return it == set.label_names.end() ? set.label_names.size()
                                      : static_cast<std::size_t>(it - set.label_names.begin());
-}
-
-// The index of the first item equal to an earlier one, or items.size().
-template <typename T>
-std::size_t firstRepeat(const std::vector<T>& items) {
-  for (std::size_t i = 1; i < items.size(); ++i) {
-    if (std::find(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(i), items[i]) !=
-        items.begin() + static_cast<std::ptrdiff_t>(i)) {
-      return i;
-    }
-  }
-  return items.size();
 }
 
 void say(std::ostream* log, const std::string& line) {
@@ -327,8 +316,8 @@ SlipModel chooseByWalking(const ModelTrainingOptions& o, const std::vector<SlipM
 ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
   if (o.out.empty()) throw InputError("train: no output file");
   if (o.sources.empty()) throw InputError("train: no data source");
-  if (const std::size_t i = firstRepeat(o.sources); i < o.sources.size()) {
-    throw InputError("train: data source " + std::string(toString(o.sources[i])) +
+  if (const RepeatedItem r = firstRepeat(o.sources); r.again < o.sources.size()) {
+    throw InputError("train: data source " + std::string(toString(o.sources[r.again])) +
                      " given twice (its samples would be pooled twice)");
   }
   if (o.jobs < 0) throw InputError("train: jobs must be >= 0 (0 = one per core)");
@@ -354,8 +343,8 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
   }
   o.validation.validate();
   if (o.families.empty()) throw InputError("train: no terrain family");
-  if (const std::size_t f = firstRepeat(o.families); f < o.families.size()) {
-    throw InputError("train: terrain family " + std::string(toString(o.families[f])) +
+  if (const RepeatedItem r = firstRepeat(o.families); r.again < o.families.size()) {
+    throw InputError("train: terrain family " + std::string(toString(o.families[r.again])) +
                      " given twice");
   }
   const std::filesystem::path work =

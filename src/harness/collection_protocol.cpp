@@ -8,6 +8,7 @@
 
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/core/first_repeat.hpp"
 #include "foothold/core/fnv1a.hpp"
 
 #ifndef FOOTHOLD_VERSION
@@ -105,11 +106,8 @@ void CollectionProtocol::validate() const {
   } else if (strategy == CollectionStrategy::kFamilies) {
     const FamilyStrategyParams& f = families;
     require(!f.families.empty(), "families is empty");
-    for (std::size_t a = 0; a < f.families.size(); ++a) {
-      for (std::size_t b = a + 1; b < f.families.size(); ++b) {
-        require(f.families[a] != f.families[b],
-                "family " + std::string(toString(f.families[a])) + " is listed twice");
-      }
+    if (const RepeatedItem r = firstRepeat(f.families); r.again < f.families.size()) {
+      require(false, "family " + std::string(toString(f.families[r.again])) + " is listed twice");
     }
     require(finitePositive(f.failure_slip) && f.failure_slip <= 100.0,
             "families.failure_slip must be in (0, 100]");
@@ -131,24 +129,17 @@ void CollectionProtocol::validate() const {
       const double r = std::fmod(y, 360.0);
       return r < 0.0 ? r + 360.0 : r;
     };
-    for (std::size_t a = 0; a < p.heights.size(); ++a) {
-      for (std::size_t b = a + 1; b < p.heights.size(); ++b) {
-        require(p.heights[a] != p.heights[b],
-                "primitive height " + formatNumber(p.heights[a]) + " m is listed twice");
-      }
+    if (const RepeatedItem r = firstRepeat(p.heights); r.again < p.heights.size()) {
+      require(false, "primitive height " + formatNumber(p.heights[r.again]) + " m is listed twice");
     }
-    for (std::size_t a = 0; a < p.yaws_deg.size(); ++a) {
-      for (std::size_t b = a + 1; b < p.yaws_deg.size(); ++b) {
-        require(yaw_in_turn(p.yaws_deg[a]) != yaw_in_turn(p.yaws_deg[b]),
-                "primitive yaws " + formatNumber(p.yaws_deg[a]) + " and " +
-                    formatNumber(p.yaws_deg[b]) + " deg are the same yaw");
-      }
+    const auto same_yaw = [&](double a, double b) { return yaw_in_turn(a) == yaw_in_turn(b); };
+    if (const RepeatedItem r = firstRepeat(p.yaws_deg, same_yaw); r.again < p.yaws_deg.size()) {
+      require(false, "primitive yaws " + formatNumber(p.yaws_deg[r.first]) + " and " +
+                         formatNumber(p.yaws_deg[r.again]) + " deg are the same yaw");
     }
-    for (std::size_t a = 0; a < p.kinds.size(); ++a) {
-      for (std::size_t b = a + 1; b < p.kinds.size(); ++b) {
-        require(p.kinds[a] != p.kinds[b],
-                "primitive kind " + std::string(toString(p.kinds[a])) + " is listed twice");
-      }
+    if (const RepeatedItem r = firstRepeat(p.kinds); r.again < p.kinds.size()) {
+      require(false,
+              "primitive kind " + std::string(toString(p.kinds[r.again])) + " is listed twice");
     }
     require(finitePositive(p.footprint_radius) && p.footprint_radius <= 0.1,
             "primitives.footprint_radius must be in (0, 0.1] m");
