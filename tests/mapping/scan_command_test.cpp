@@ -138,5 +138,23 @@ TEST_F(ScanCommand, BadInputIsReportedWithExitCodeTwo) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A sensor carried 1 m above the ground returns no ray: the line says so in
+// words (no "nan %") and a warning names the cause; the map is written, every
+// cell unknown, as a scan that saw nothing is a result, not an error.
+TEST_F(ScanCommand, AScanThatMeasuresNothingSaysSo) {
+  const fs::path out = dir_ / "map.csv";
+  const RunResult run = runCli(scanArguments(out, "--trunk-height 1"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find(" 0 points"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("no known cell to compare with the terrain"), std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("nan"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("warning: the sensor measured no point"), std::string::npos)
+      << run.output;
+  const HeightGrid map = loadHeightGrid(out);
+  for (double h : map.values())
+    EXPECT_TRUE(std::isnan(h));
+}
+
 }  // namespace
 }  // namespace foothold

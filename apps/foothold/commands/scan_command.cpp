@@ -102,16 +102,27 @@ void runScan(const ScanOptions& o) {
   writeStraightScanSummary(summary_path, {o.terrain, o.sensor_config, o.map_config}, sensor_params,
                            map_params, scan, s);
 
+  // A scan that saw nothing has no fraction and no error to print (NaN).
+  const std::string known = s.swept_cells == 0
+                                ? "no cell swept"
+                                : fmt::format("known {:.1f} % of {} swept cells",
+                                              100.0 * s.known_fraction, s.swept_cells);
+  const std::string error =
+      s.errors.compared_cells == 0
+          ? "no known cell to compare with the terrain"
+          : fmt::format("error over {} known cells: rms {:.2f} mm, p95 {:.2f} mm, max {:.2f} mm",
+                        s.errors.compared_cells, 1000.0 * s.errors.rms_error,
+                        1000.0 * s.errors.p95_error, 1000.0 * s.errors.max_error);
   std::cout << fmt::format(
-      "scan ({} filter, seed {}): {} frames, {} points, {} occluded; known {:.1f} % of {} swept "
-      "cells; error over {} known cells: rms {:.2f} mm, p95 {:.2f} mm, max {:.2f} mm; "
-      "artifacts: {} points injected, {} of {} artifact cells survive; {} holes filled -> {}, "
-      "{}, {}\n",
-      mapFilterName(map_params.filter), o.seed, s.frames, s.points, s.occluded,
-      100.0 * s.known_fraction, s.swept_cells, s.errors.compared_cells, 1000.0 * s.errors.rms_error,
-      1000.0 * s.errors.p95_error, 1000.0 * s.errors.max_error, s.artifacts_injected,
-      s.artifacts_surviving, s.artifact_cells, s.holes_filled, out.string(),
+      "scan ({} filter, seed {}): {} frames, {} points, {} occluded; {}; {}; artifacts: {} points "
+      "injected, {} of {} artifact cells survive; {} holes filled -> {}, {}, {}\n",
+      mapFilterName(map_params.filter), o.seed, s.frames, s.points, s.occluded, known, error,
+      s.artifacts_injected, s.artifacts_surviving, s.artifact_cells, s.holes_filled, out.string(),
       certainty_path.string(), summary_path.string());
+  if (s.points == 0) {
+    std::cerr << "scan: warning: the sensor measured no point: the terrain is outside its range "
+                 "along this path (see --start, --end and --trunk-height)\n";
+  }
 }
 
 }  // namespace
