@@ -44,6 +44,21 @@ TEST_F(WalkCommand, WalksAGeneratedTerrainAndWritesItsResults) {
   EXPECT_NEAR(j["simulation"]["time_step_s"].get<double>(), 1.0 / 150.0, 1e-15);
 }
 
+// A path of no length ends before any stance is measured: the line says so
+// instead of printing a NaN mean slip, and summary.json has no number for it.
+TEST_F(WalkCommand, AWalkWithoutAMeasuredStanceSaysSo) {
+  const fs::path out = dir_ / "run";
+  const RunResult run =
+      runCli("walk --kind flat --seed 1 --path \"forward 0\" --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("no stance's slip measured"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("nan"), std::string::npos) << run.output;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["slip_samples"], 0);
+  EXPECT_FALSE(j["mean_slip"].is_number()) << j["mean_slip"];
+}
+
 TEST_F(WalkCommand, TakesTheEngineSettingsFromASimulationFile) {
   const fs::path sim = dir_ / "sim.yaml";
   std::ofstream(sim) << "direct_solver: false\nsolver_iterations: 7\ntime_step: 0.002\n";

@@ -159,14 +159,17 @@ void runWalkCommand(const WalkOptions& o) {
                         r.fall_cause.leg >= 0 ? ", leg " : "",
                         r.fall_cause.leg >= 0 ? legName(r.fall_cause.leg) : "", r.fall_cause.detail)
           : std::string();
+  // A walk too short for a whole stance has no mean slip (NaN): say so.
+  const std::string slip = r.slip_samples == 0 ? std::string("no stance's slip measured")
+                                               : fmt::format("mean slip {:.4f} over {} stances",
+                                                             r.mean_slip, r.slip_samples);
   std::cout << fmt::format(
       "walk ({}, seed {}): {}{} after {:.2f} s; distance {:.3f} m, heading error {:.1f} deg, "
-      "max orientation error {:.1f} deg, mean slip {:.4f} over {} stances, {} steps not "
-      "achievable; {:.1f}x real time -> {}\n",
+      "max orientation error {:.1f} deg, {}, {} steps not achievable; {:.1f}x real time -> {}\n",
       r.planner, r.seed, end, cause, r.sim_time, r.distance,
       r.heading_error * 180.0 / std::numbers::pi,
-      r.max_orientation_error * 180.0 / std::numbers::pi, r.mean_slip, r.slip_samples,
-      r.steps_not_achievable, r.wall_time > 0.0 ? r.sim_time / r.wall_time : 0.0, o.out);
+      r.max_orientation_error * 180.0 / std::numbers::pi, slip, r.steps_not_achievable,
+      r.wall_time > 0.0 ? r.sim_time / r.wall_time : 0.0, o.out);
 }
 
 }  // namespace
