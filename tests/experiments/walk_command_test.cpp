@@ -26,6 +26,11 @@ using test_support::runCli;
 
 class WalkCommand : public test_support::ScratchTest {};
 
+nlohmann::json readSummary(const fs::path& walk_dir) {
+  std::ifstream in(walk_dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
 TEST_F(WalkCommand, WalksAGeneratedTerrainAndWritesItsResults) {
   const fs::path out = dir_ / "run";
   const RunResult run =
@@ -34,8 +39,7 @@ TEST_F(WalkCommand, WalksAGeneratedTerrainAndWritesItsResults) {
   EXPECT_NE(run.output.find("completed"), std::string::npos) << run.output;
   ASSERT_TRUE(fs::exists(out / "trajectory.csv"));
   ASSERT_TRUE(fs::exists(out / "stances.csv"));
-  std::ifstream in(out / "summary.json");
-  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json j = readSummary(out);
   EXPECT_EQ(j["seed"].get<std::uint64_t>(), 4u);
   EXPECT_EQ(j["fell"], false);
   EXPECT_EQ(j["end"], "completed");
@@ -53,10 +57,9 @@ TEST_F(WalkCommand, AWalkWithoutAMeasuredStanceSaysSo) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("no stance's slip measured"), std::string::npos) << run.output;
   EXPECT_EQ(run.output.find("nan"), std::string::npos) << run.output;
-  std::ifstream in(out / "summary.json");
-  const nlohmann::json j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["slip_samples"], 0);
-  EXPECT_FALSE(j["mean_slip"].is_number()) << j["mean_slip"];
+  const nlohmann::json summary = readSummary(out);
+  EXPECT_EQ(summary["slip_samples"], 0);
+  EXPECT_FALSE(summary["mean_slip"].is_number()) << summary["mean_slip"];
 }
 
 TEST_F(WalkCommand, TakesTheEngineSettingsFromASimulationFile) {
