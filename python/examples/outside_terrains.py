@@ -22,7 +22,8 @@ numpy's generator seeded with (kind number, s), so a scene is the same on
 every machine and for every planner.
 
 usage: outside_terrains.py [--scenes N] [--kinds a,b] [--planners a,b]
-                           [--seed S] [--jobs N] [--csv OUT.csv]
+                           [--seed S] [--map-source truth|sensor] [--jobs N]
+                           [--csv OUT.csv]
 """
 
 import argparse
@@ -150,16 +151,17 @@ def scene(kind, index):
 
 
 def walk_one(task):
-    kind, index, planner, seed = task
+    kind, index, planner, seed, map_source = task
     result = foothold.walk(scene(kind, index), planner=planner, path="forward 1.0", seed=seed,
-                           record_trajectory=False)
+                           map_source=map_source, record_trajectory=False)
     s = result.summary
     return {
         "kind": kind,
         "scene": index,
         "planner": planner,
+        "map_source": s["map_source"],
         "outcome": "fell" if s["fell"] else ("completed" if s["completed"] else "stopped"),
-        "fall_cause": s["fall_cause"] or "",
+        "fall_cause": s["fall_cause"]["class"] if s["fall_cause"] else "",
         "mean_slip": s["mean_slip"],
         "steps_not_achievable": s["steps_not_achievable"],
     }
@@ -180,6 +182,9 @@ def main(argv):
     ap.add_argument("--planners", default="heuristic,learned,nominal",
                     help="comma-separated planners (default heuristic,learned,nominal)")
     ap.add_argument("--seed", type=int, default=1, help="walk seed (default 1)")
+    ap.add_argument("--map-source", choices=("truth", "sensor"), default="truth",
+                    help="what the planners read: the terrain itself (default) or the CAS map "
+                    "the structured-light sensor builds during the walk")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                     help="walks at once (default: one per core)")
     ap.add_argument("--csv", help="also write every walk to this CSV file")
@@ -189,7 +194,8 @@ def main(argv):
     kinds = parse_list(args.kinds, list(KINDS), "kind")
     planners = parse_list(args.planners, ["nominal", "random", "heuristic", "learned"], "planner")
 
-    tasks = [(k, i, p, args.seed) for k in kinds for i in range(args.scenes) for p in planners]
+    tasks = [(k, i, p, args.seed, args.map_source) for k in kinds for i in range(args.scenes)
+             for p in planners]
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:  # walks release the GIL
         rows = list(pool.map(walk_one, tasks))
 

@@ -65,8 +65,22 @@ def test_outside_terrains_walks_and_writes_every_walk(tmp_path):
     assert {(r["kind"], r["planner"]) for r in rows} == {
         (k, p) for k in ("slats", "tiles") for p in ("heuristic", "learned")}
     for r in rows:
+        assert r["map_source"] == "truth"
         assert r["outcome"] in ("completed", "fell", "stopped")
         assert 0.0 <= float(r["mean_slip"]) < 1.0
+
+
+def test_outside_terrains_walks_on_the_sensors_map(tmp_path):
+    out = tmp_path / "walks.csv"
+    subprocess.run([sys.executable, str(OUTSIDE), "--kinds", "tiles", "--scenes", "1",
+                    "--planners", "learned", "--map-source", "sensor", "--csv", str(out)],
+                   check=True, capture_output=True, text=True)
+    import csv
+
+    (row,) = list(csv.DictReader(out.open()))
+    assert row["kind"] == "tiles" and row["planner"] == "learned"
+    assert row["map_source"] == "sensor"
+    assert row["fall_cause"] == "" or row["outcome"] == "fell"
 
 
 def test_outside_terrains_refuses_an_unknown_kind():
