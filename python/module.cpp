@@ -76,6 +76,15 @@ HeightGrid gridFromArray(const py::handle& array, double resolution, const Eigen
   }
   HeightGrid grid(g);
   std::copy(a.data(), a.data() + a.size(), grid.values().begin());
+  // As the map files: NaN is an unknown cell, an infinite value no height.
+  for (std::size_t k = 0; k < grid.values().size(); ++k) {
+    if (std::isinf(grid.values()[k])) {
+      throw InputError(std::string(what) + ": cell (" + std::to_string(k / g.cols) + ", " +
+                       std::to_string(k % g.cols) + ") is " +
+                       (grid.values()[k] > 0 ? "inf" : "-inf") +
+                       ", not a number in metres (NaN marks an unknown cell)");
+    }
+  }
   return grid;
 }
 

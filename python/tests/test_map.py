@@ -129,6 +129,15 @@ def test_bad_arrays_and_files_raise_input_error_with_the_message(tmp_path):
         foothold.Map(np.zeros((3, 3)), origin=(1, 2, 3))
     with pytest.raises(foothold.InputError, match="certainty: 2 x 2 cells, the heights 3 x 3"):
         foothold.Map(np.zeros((3, 3)), certainty=np.zeros((2, 2)))
+    # An infinite height is refused as the map files refuse it; NaN is unknown.
+    spike = np.zeros((3, 4))
+    spike[1, 2] = np.inf
+    with pytest.raises(foothold.InputError, match=r"heights: cell \(1, 2\) is inf"):
+        foothold.Map(spike)
+    m = foothold.Map(np.zeros((3, 4)))
+    with pytest.raises(foothold.InputError, match=r"heights: cell \(0, 0\) is -inf"):
+        m.heights = np.full((3, 4), -np.inf)
+    assert not np.isnan(m.heights).any()  # the failed assignment changed nothing
     missing = tmp_path / "missing.csv"
     with pytest.raises(foothold.InputError, match="missing.csv"):
         foothold.Map.load(missing)
