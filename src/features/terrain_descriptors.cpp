@@ -306,7 +306,7 @@ void setStride(DescriptorWorkspace& ws, std::ptrdiff_t stride) {
 }
 
 // The block kernels work on chunks of kChunk adjacent cells of one row, held
-// in registers as GCC vectors of four doubles while every offset of a
+// in registers as GCC vectors of four or eight doubles while every offset of a
 // neighbourhood is visited; the padded block is wide enough that a chunk
 // never needs a bounds check. Vector operations are element-wise IEEE
 // operations, so each cell sees exactly the arithmetic of
@@ -323,22 +323,57 @@ typedef long long VecMask __attribute__((vector_size(32)));
 constexpr int kLanes = 4;
 constexpr int kVecs = 4;  // vectors per chunk
 constexpr int kChunk = kLanes * kVecs;
+// Eight lanes for the window sums and the drop and rise: one register on
+// AVX-512, two or four elsewhere. The plane and the edge search keep four:
+// eight measured no faster for the plane's five accumulators, and slower for
+// the edge search, whose groups stop only when all their cells are done.
+typedef double Vec8 __attribute__((vector_size(64)));
+typedef long long VecMask8 __attribute__((vector_size(64)));
+constexpr int kLanes8 = 8;
+constexpr int kVecs8 = kChunk / kLanes8;
 
-FOOTHOLD_VEC_INLINE Vec load(const double* p) noexcept {
-  Vec v;
+template <class V>
+FOOTHOLD_VEC_INLINE V loadAs(const double* p) noexcept {
+  V v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-FOOTHOLD_VEC_INLINE void store(double* p, Vec v) noexcept {
+template <class V>
+FOOTHOLD_VEC_INLINE void store(double* p, V v) noexcept {
   std::memcpy(p, &v, sizeof v);
 }
+template <class V>
+FOOTHOLD_VEC_INLINE V broadcastAs(double x) noexcept {
+  V v;
+  for (std::size_t l = 0; l < sizeof(V) / sizeof(double); ++l)
+    v[l] = x;
+  return v;
+}
+/// |v| lane by lane: the sign bit cleared, as std::fabs does.
+template <class V, class Mask>
+FOOTHOLD_VEC_INLINE V magnitude(V v) noexcept {
+  Mask mask;
+  for (std::size_t l = 0; l < sizeof(V) / sizeof(double); ++l)
+    mask[l] = 0x7fffffffffffffffLL;
+  return reinterpret_cast<V>(reinterpret_cast<Mask>(v) & mask);
+}
+FOOTHOLD_VEC_INLINE Vec load(const double* p) noexcept {
+  return loadAs<Vec>(p);
+}
+FOOTHOLD_VEC_INLINE Vec8 load8(const double* p) noexcept {
+  return loadAs<Vec8>(p);
+}
 FOOTHOLD_VEC_INLINE Vec broadcast(double x) noexcept {
-  return Vec{x, x, x, x};
+  return broadcastAs<Vec>(x);
+}
+FOOTHOLD_VEC_INLINE Vec8 broadcast8(double x) noexcept {
+  return broadcastAs<Vec8>(x);
 }
 FOOTHOLD_VEC_INLINE Vec vabs(Vec v) noexcept {
-  const VecMask mask = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL,
-                        0x7fffffffffffffffLL};
-  return reinterpret_cast<Vec>(reinterpret_cast<VecMask>(v) & mask);
+  return magnitude<Vec, VecMask>(v);
+}
+FOOTHOLD_VEC_INLINE Vec8 vabs8(Vec8 v) noexcept {
+  return magnitude<Vec8, VecMask8>(v);
 }
 FOOTHOLD_VEC_INLINE bool allSet(VecMask m) noexcept {
   return m[0] && m[1] && m[2] && m[3];
@@ -358,28 +393,28 @@ void windowSumsRow(const RowContext& row, const DescriptorWorkspace& ws) {
   const std::array<int, 3> ends = {8, 24, 80};
   for (int q = 0; q < row.chunks; ++q) {
     const double* zc = row.zc + q * kChunk;
-    Vec c[kVecs], s[kVecs], a[kVecs];
-    for (int v = 0; v < kVecs; ++v) {
-      c[v] = load(zc + v * kLanes);
-      s[v] = broadcast(0.0);
-      a[v] = broadcast(0.0);
+    Vec8 c[kVecs8], s[kVecs8], a[kVecs8];
+    for (int v = 0; v < kVecs8; ++v) {
+      c[v] = load8(zc + v * kLanes8);
+      s[v] = broadcast8(0.0);
+      a[v] = broadcast8(0.0);
     }
     int o = 0;
     for (int level = 0; level < 3; ++level) {
       for (; o < ends[level]; ++o) {
         const double* zn = zc + offsets[o];
-        for (int v = 0; v < kVecs; ++v) {
-          const Vec d = c[v] - load(zn + v * kLanes);
+        for (int v = 0; v < kVecs8; ++v) {
+          const Vec8 d = c[v] - load8(zn + v * kLanes8);
           s[v] += d;
-          a[v] += vabs(d);
+          a[v] += vabs8(d);
         }
       }
       double* k1 = row.out + static_cast<std::size_t>(2 * level) * row.cols + q * kChunk;
       double* k2 = k1 + row.cols;
-      const Vec m = broadcast(kOtherCells[level]);
-      for (int v = 0; v < kVecs; ++v) {
-        store(k1 + v * kLanes, s[v] / m);
-        store(k2 + v * kLanes, a[v] / m);
+      const Vec8 m = broadcast8(kOtherCells[level]);
+      for (int v = 0; v < kVecs8; ++v) {
+        store(k1 + v * kLanes8, s[v] / m);
+        store(k2 + v * kLanes8, a[v] / m);
       }
     }
   }
@@ -390,9 +425,9 @@ void dropRiseRow(const RowContext& row, const DescriptorWorkspace& ws) {
   const std::ptrdiff_t* offsets = ws.disc_offsets_.data();
   for (int q = 0; q < row.chunks; ++q) {
     const double* zc = row.zc + q * kChunk;
-    Vec c[kVecs], mn[kVecs], mx[kVecs];
-    for (int v = 0; v < kVecs; ++v) {
-      c[v] = load(zc + v * kLanes);
+    Vec8 c[kVecs8], mn[kVecs8], mx[kVecs8];
+    for (int v = 0; v < kVecs8; ++v) {
+      c[v] = load8(zc + v * kLanes8);
       mn[v] = c[v];
       mx[v] = c[v];
     }
@@ -402,17 +437,17 @@ void dropRiseRow(const RowContext& row, const DescriptorWorkspace& ws) {
       // stays NaN.
       for (; o < ws.disc_end_[k]; ++o) {
         const double* zn = zc + offsets[o];
-        for (int v = 0; v < kVecs; ++v) {
-          const Vec x = load(zn + v * kLanes);
+        for (int v = 0; v < kVecs8; ++v) {
+          const Vec8 x = load8(zn + v * kLanes8);
           mn[v] = x < mn[v] ? x : mn[v];
           mx[v] = x > mx[v] ? x : mx[v];
         }
       }
       double* drop = row.out + (idx(Descriptor::kDropFoot) + 2 * k) * row.cols + q * kChunk;
       double* rise = drop + row.cols;
-      for (int v = 0; v < kVecs; ++v) {
-        store(drop + v * kLanes, c[v] - mn[v]);
-        store(rise + v * kLanes, mx[v] - c[v]);
+      for (int v = 0; v < kVecs8; ++v) {
+        store(drop + v * kLanes8, c[v] - mn[v]);
+        store(rise + v * kLanes8, mx[v] - c[v]);
       }
     }
   }
