@@ -505,10 +505,12 @@ void planeRow(const RowContext& row, const DescriptorWorkspace& ws, double secon
   }
 }
 
-// The edge search runs per group of kEdgeVecs vectors, so that a cell with no
-// edge nearby keeps only its own group searching, while the group still has
-// independent vectors to overlap.
-constexpr int kEdgeVecs = 2;
+// The edge search runs per group of kEdgeVecs vectors, a whole chunk: a
+// group searches until every cell in it has found its edge, and smaller
+// groups, which could stop sooner, measured slower (8 cells: 4-7 % on the
+// map and on a window; 4 cells: 15-20 %): four independent vectors keep
+// the pipeline busy.
+constexpr int kEdgeVecs = 4;
 
 FOOTHOLD_DESCRIPTOR_CLONES
 void edgeRow(const RowContext& row, const DescriptorWorkspace& ws) {
