@@ -2,8 +2,8 @@
 //
 // Options that name a set — terrain families, planners, data sources,
 // primitive heights and yaws — refuse a repeat: it would walk, sweep or pool
-// the same thing twice and weigh it double. Every such check finds the repeat
-// with this one helper and words its own message.
+// the same thing twice and weigh it double. firstRepeat finds the repeat; the
+// caller words the message.
 #pragma once
 
 #include <cstddef>
