@@ -325,8 +325,8 @@ constexpr int kVecs = 4;  // vectors per chunk
 constexpr int kChunk = kLanes * kVecs;
 // Eight lanes for the window sums and the drop and rise: one register on
 // AVX-512, two or four elsewhere. The plane and the edge search keep four:
-// eight measured no faster for the plane's five accumulators, and slower for
-// the edge search, whose groups stop only when all their cells are done.
+// eight measured no faster for the plane's five accumulators and slower for
+// the edge search (docs/performance.md, "Terrain descriptors").
 typedef double Vec8 __attribute__((vector_size(64)));
 typedef long long VecMask8 __attribute__((vector_size(64)));
 constexpr int kLanes8 = 8;
