@@ -38,6 +38,9 @@ constexpr double kRadiusRelativeTolerance = 1e-9;
 // the offset tables and the per-cell work grow without bound.
 constexpr int kMaxPadCells = 64;
 
+// Distances between the edge search's tests of the running extremes.
+constexpr std::size_t kLevelsPerTest = 4;
+
 // Block half widths of the three window sums and the Chebyshev levels each adds.
 constexpr std::array<int, 3> kHalfWidth = {1, 2, 4};
 constexpr std::array<double, 3> kOtherCells = {8.0, 24.0, 80.0};
@@ -62,15 +65,33 @@ double offsetDistance(int di, int dj, double resolution) noexcept {
   return resolution * std::sqrt(static_cast<double>(di * di + dj * dj));
 }
 
-int chebyshev(int di, int dj) noexcept {
-  return std::max(std::abs(di), std::abs(dj));
-}
-
 /// Level (0, 1, 2) of a window-sum offset: Chebyshev distance 1, 2, or 3..4.
-int sumLevel(int di, int dj) noexcept {
-  const int c = chebyshev(di, dj);
+constexpr int sumLevel(int di, int dj) noexcept {
+  const int c = std::max(di < 0 ? -di : di, dj < 0 ? -dj : dj);
   return c <= 1 ? 0 : (c == 2 ? 1 : 2);
 }
+
+struct CellOffset {
+  int di = 0;
+  int dj = 0;
+};
+
+/// The 80 window-sum offsets in the order of the sums: level by level,
+/// raster order within a level (ends at kLevelEnd).
+constexpr std::array<int, 3> kLevelEnd = {8, 24, 80};
+constexpr std::array<CellOffset, 80> kSumOffsets = [] {
+  std::array<CellOffset, 80> offsets{};
+  std::size_t k = 0;
+  const int h = kHalfWidth[2];
+  for (int level = 0; level < 3; ++level) {
+    for (int di = -h; di <= h; ++di) {
+      for (int dj = -h; dj <= h; ++dj) {
+        if ((di != 0 || dj != 0) && sumLevel(di, dj) == level) offsets[k++] = {di, dj};
+      }
+    }
+  }
+  return offsets;
+}();
 
 /// Σ x² over the plane window (x = dj·res), raster order; the same for y.
 double planeSecondMoment(int w, double resolution) noexcept {
@@ -132,18 +153,15 @@ std::array<double, 6> partialWindowMeans(const Height& height, double zc) noexce
   std::array<double, 6> out{};
   double s = 0.0, a = 0.0;
   int known = 0;
-  const int h = kHalfWidth[2];
+  std::size_t k = 0;
   for (int level = 0; level < 3; ++level) {
-    for (int di = -h; di <= h; ++di) {
-      for (int dj = -h; dj <= h; ++dj) {
-        if ((di == 0 && dj == 0) || sumLevel(di, dj) != level) continue;
-        const double z = height(di, dj);
-        if (std::isnan(z)) continue;
-        const double d = zc - z;
-        s += d;
-        a += std::fabs(d);
-        ++known;
-      }
+    for (; k < static_cast<std::size_t>(kLevelEnd[level]); ++k) {
+      const double z = height(kSumOffsets[k].di, kSumOffsets[k].dj);
+      if (std::isnan(z)) continue;
+      const double d = zc - z;
+      s += d;
+      a += std::fabs(d);
+      ++known;
     }
     const bool enough = 2.0 * known >= kOtherCells[level];
     out[2 * level] = enough ? s / known : kNaN;
@@ -231,48 +249,50 @@ void prepare(DescriptorWorkspace& ws, const TerrainDescriptorParams& p, double r
   const double disc_limit =
       discLimit(std::max({p.foot_radius, kMidRadius, kFarRadius}), resolution);
   const double edge_limit = discLimit(p.edge_max_distance, resolution);
-  ws.disc_.clear();
-  ws.edge_.clear();
+  const double reach_limit = std::max(disc_limit, edge_limit);
+  ws.reach_.clear();
   const int pad = ws.pad_;
   for (int di = -pad; di <= pad; ++di) {
     for (int dj = -pad; dj <= pad; ++dj) {
       const double r2 = static_cast<double>(di * di + dj * dj);
-      const double d = offsetDistance(di, dj, resolution);
-      if (r2 <= disc_limit && (di != 0 || dj != 0)) ws.disc_.push_back({di, dj, r2});
-      if (r2 <= edge_limit && (di != 0 || dj != 0)) ws.edge_.push_back({di, dj, d});
+      if (r2 <= reach_limit && (di != 0 || dj != 0)) ws.reach_.push_back({di, dj, r2});
     }
   }
-  // By distance (r² for the discs, exact in integers), ties in raster order.
-  const auto by_distance = [](const DescriptorWorkspace::Offset& a,
-                              const DescriptorWorkspace::Offset& b) {
-    return a.distance < b.distance;
-  };
-  std::stable_sort(ws.disc_.begin(), ws.disc_.end(), by_distance);
-  std::stable_sort(ws.edge_.begin(), ws.edge_.end(), by_distance);
+  // By distance (r², exact in integers), ties in raster order.
+  std::stable_sort(ws.reach_.begin(), ws.reach_.end(),
+                   [](const DescriptorWorkspace::Offset& a, const DescriptorWorkspace::Offset& b) {
+                     return a.r2 < b.r2;
+                   });
+  ws.level_end_.clear();
+  ws.level_distance_.clear();
+  ws.edge_levels_ = 0;
+  for (std::size_t k = 0; k < ws.reach_.size(); ++k) {
+    const auto& o = ws.reach_[k];
+    if (k + 1 < ws.reach_.size() && ws.reach_[k + 1].r2 == o.r2) continue;
+    ws.level_end_.push_back(k + 1);
+    // As computeDescriptors takes the nearer of an edge's distance and the
+    // search radius.
+    const double d = offsetDistance(o.di, o.dj, resolution);
+    ws.level_distance_.push_back(d < p.edge_max_distance ? d : p.edge_max_distance);
+    if (o.r2 <= edge_limit) ws.edge_levels_ = ws.level_end_.size();
+  }
   for (std::size_t k = 0; k < radii.size(); ++k) {
     const double limit = discLimit(radii[k], resolution);
-    std::size_t end = 0;
-    while (end < ws.disc_.size() && ws.disc_[end].distance <= limit)
-      ++end;
-    ws.disc_end_[k] = static_cast<int>(end);
+    std::size_t levels = 0;
+    while (levels < ws.level_end_.size() && ws.reach_[ws.level_end_[levels] - 1].r2 <= limit)
+      ++levels;
+    ws.disc_levels_[k] = levels;
   }
-  ws.edge_level_end_.clear();
-  for (std::size_t k = 0; k < ws.edge_.size(); ++k) {
-    if (k + 1 == ws.edge_.size() || ws.edge_[k + 1].distance != ws.edge_[k].distance) {
-      ws.edge_level_end_.push_back(k + 1);
+  // Ranges of levels tested at once by the edge search: they end where a
+  // disc or the edge radius does, and every kLevelsPerTest levels.
+  ws.range_end_.clear();
+  const std::size_t level_count = ws.level_end_.size();
+  for (std::size_t end = 1; end <= level_count; ++end) {
+    const bool disc_end =
+        std::find(ws.disc_levels_.begin(), ws.disc_levels_.end(), end) != ws.disc_levels_.end();
+    if (disc_end || end == ws.edge_levels_ || end % kLevelsPerTest == 0 || end == level_count) {
+      ws.range_end_.push_back(end);
     }
-  }
-  // Level index of the first edge offset beyond each disc (levels never
-  // straddle a disc boundary: a level has one r²).
-  for (std::size_t k = 0; k < radii.size(); ++k) {
-    const double limit = discLimit(radii[k], resolution);
-    std::size_t level = 0;
-    while (level < ws.edge_level_end_.size()) {
-      const auto& e = ws.edge_[ws.edge_level_end_[level] - 1];
-      if (static_cast<double>(e.di * e.di + e.dj * e.dj) > limit) break;
-      ++level;
-    }
-    ws.edge_start_[k] = level;
   }
   ws.stride_ = 0;
   ws.prepared_ = true;
@@ -282,21 +302,11 @@ void prepare(DescriptorWorkspace& ws, const TerrainDescriptorParams& p, double r
 void setStride(DescriptorWorkspace& ws, std::ptrdiff_t stride) {
   if (ws.stride_ == stride) return;
   ws.sum_offsets_.clear();
-  const int h = kHalfWidth[2];
-  for (int level = 0; level < 3; ++level) {
-    for (int di = -h; di <= h; ++di) {
-      for (int dj = -h; dj <= h; ++dj) {
-        if ((di == 0 && dj == 0) || sumLevel(di, dj) != level) continue;
-        ws.sum_offsets_.push_back(di * stride + dj);
-      }
-    }
-  }
-  ws.disc_offsets_.clear();
-  for (const auto& o : ws.disc_)
-    ws.disc_offsets_.push_back(o.di * stride + o.dj);
-  ws.edge_offsets_.clear();
-  for (const auto& o : ws.edge_)
-    ws.edge_offsets_.push_back(o.di * stride + o.dj);
+  for (const CellOffset& o : kSumOffsets)
+    ws.sum_offsets_.push_back(o.di * stride + o.dj);
+  ws.reach_offsets_.clear();
+  for (const auto& o : ws.reach_)
+    ws.reach_offsets_.push_back(o.di * stride + o.dj);
   ws.plane_offsets_.clear();
   const int w = ws.params_.plane_half_width;
   for (int di = -w; di <= w; ++di)
@@ -323,10 +333,10 @@ typedef long long VecMask __attribute__((vector_size(32)));
 constexpr int kLanes = 4;
 constexpr int kVecs = 4;  // vectors per chunk
 constexpr int kChunk = kLanes * kVecs;
-// Eight lanes for the window sums and the drop and rise: one register on
-// AVX-512, two or four elsewhere. The plane and the edge search keep four:
-// eight measured no faster for the plane's five accumulators and slower for
-// the edge search (docs/performance.md, "Terrain descriptors").
+// Eight lanes for the window sums and for drop, rise and the edge search: one
+// register on AVX-512, two or four elsewhere. The plane keeps four: eight
+// measured no faster for its five accumulators (docs/performance.md,
+// "Terrain descriptors").
 typedef double Vec8 __attribute__((vector_size(64)));
 typedef long long VecMask8 __attribute__((vector_size(64)));
 constexpr int kLanes8 = 8;
@@ -375,8 +385,15 @@ FOOTHOLD_VEC_INLINE Vec vabs(Vec v) noexcept {
 FOOTHOLD_VEC_INLINE Vec8 vabs8(Vec8 v) noexcept {
   return magnitude<Vec8, VecMask8>(v);
 }
-FOOTHOLD_VEC_INLINE bool allSet(VecMask m) noexcept {
-  return m[0] && m[1] && m[2] && m[3];
+/// The largest lane of a chunk's vectors (no NaN among them).
+FOOTHOLD_VEC_INLINE double largestLane(const Vec8* v) noexcept {
+  Vec8 m = v[0];
+  for (int k = 1; k < kVecs8; ++k)
+    m = v[k] > m ? v[k] : m;
+  double largest = m[0];
+  for (int l = 1; l < kLanes8; ++l)
+    largest = m[l] > largest ? m[l] : largest;
+  return largest;
 }
 
 // Row output layout: descriptor d of padded column j at out[d·cols + j].
@@ -390,7 +407,6 @@ struct RowContext {
 FOOTHOLD_DESCRIPTOR_CLONES
 void windowSumsRow(const RowContext& row, const DescriptorWorkspace& ws) {
   const std::ptrdiff_t* offsets = ws.sum_offsets_.data();
-  const std::array<int, 3> ends = {8, 24, 80};
   for (int q = 0; q < row.chunks; ++q) {
     const double* zc = row.zc + q * kChunk;
     Vec8 c[kVecs8], s[kVecs8], a[kVecs8];
@@ -401,7 +417,7 @@ void windowSumsRow(const RowContext& row, const DescriptorWorkspace& ws) {
     }
     int o = 0;
     for (int level = 0; level < 3; ++level) {
-      for (; o < ends[level]; ++o) {
+      for (; o < kLevelEnd[level]; ++o) {
         const double* zn = zc + offsets[o];
         for (int v = 0; v < kVecs8; ++v) {
           const Vec8 d = c[v] - load8(zn + v * kLanes8);
@@ -415,39 +431,6 @@ void windowSumsRow(const RowContext& row, const DescriptorWorkspace& ws) {
       for (int v = 0; v < kVecs8; ++v) {
         store(k1 + v * kLanes8, s[v] / m);
         store(k2 + v * kLanes8, a[v] / m);
-      }
-    }
-  }
-}
-
-FOOTHOLD_DESCRIPTOR_CLONES
-void dropRiseRow(const RowContext& row, const DescriptorWorkspace& ws) {
-  const std::ptrdiff_t* offsets = ws.disc_offsets_.data();
-  for (int q = 0; q < row.chunks; ++q) {
-    const double* zc = row.zc + q * kChunk;
-    Vec8 c[kVecs8], mn[kVecs8], mx[kVecs8];
-    for (int v = 0; v < kVecs8; ++v) {
-      c[v] = load8(zc + v * kLanes8);
-      mn[v] = c[v];
-      mx[v] = c[v];
-    }
-    int o = 0;
-    for (int k = 0; k < 3; ++k) {
-      // NaN neighbours fail both comparisons and are skipped; a NaN centre
-      // stays NaN.
-      for (; o < ws.disc_end_[k]; ++o) {
-        const double* zn = zc + offsets[o];
-        for (int v = 0; v < kVecs8; ++v) {
-          const Vec8 x = load8(zn + v * kLanes8);
-          mn[v] = x < mn[v] ? x : mn[v];
-          mx[v] = x > mx[v] ? x : mx[v];
-        }
-      }
-      double* drop = row.out + (idx(Descriptor::kDropFoot) + 2 * k) * row.cols + q * kChunk;
-      double* rise = drop + row.cols;
-      for (int v = 0; v < kVecs8; ++v) {
-        store(drop + v * kLanes8, c[v] - mn[v]);
-        store(rise + v * kLanes8, mx[v] - c[v]);
       }
     }
   }
@@ -505,64 +488,98 @@ void planeRow(const RowContext& row, const DescriptorWorkspace& ws, double secon
   }
 }
 
-// The edge search runs per group of kEdgeVecs vectors, a whole chunk: a
-// group searches until every cell in it has found its edge, and smaller
-// groups, which could stop sooner, measured slower (8 cells: 4-7 % on the
-// map and on a window; 4 cells: 15-20 %): four independent vectors keep
-// the pipeline busy.
-constexpr int kEdgeVecs = 4;
+// Drop, rise and the edge search in one pass over the offsets by distance.
+// A cell has an edge within a disc exactly when its drop or rise there
+// exceeds the threshold: rounding is monotone, so max fl(z − z_c) =
+// fl(max z − z_c), and fl(z_c − z) = −fl(z − z_c). So the running minimum
+// and maximum that give drop and rise also find the nearest edge: after
+// each distance, a cell whose drop or rise first exceeds the threshold takes
+// that distance. Whether every cell of the chunk has its edge is asked at the
+// end of each range of distances (ws.range_end_), and the pass stops once
+// all have and the largest disc is done.
+
+/// The running minimum and maximum extended over offsets [o, end).
+FOOTHOLD_VEC_INLINE void extendExtremes(const double* zc, const std::ptrdiff_t* offsets,
+                                        std::size_t o, std::size_t end, Vec8* mn,
+                                        Vec8* mx) noexcept {
+  // NaN neighbours fail both comparisons and are skipped; a NaN centre stays NaN.
+  for (; o < end; ++o) {
+    const double* zn = zc + offsets[o];
+    for (int v = 0; v < kVecs8; ++v) {
+      const Vec8 x = load8(zn + v * kLanes8);
+      mn[v] = x < mn[v] ? x : mn[v];
+      mx[v] = x > mx[v] ? x : mx[v];
+    }
+  }
+}
+
+/// dist lowered to d in the cells whose extremes differ from the centre by
+/// more than t. The first distance with an edge is the nearest: later ones
+/// are farther, so the minimum keeps it. (The comparisons stay inside the
+/// selects: GCC 12 does not vectorise a 64-byte mask held as a value.)
+FOOTHOLD_VEC_INLINE void markEdges(const Vec8* c, const Vec8* mn, const Vec8* mx, Vec8 t, Vec8 d,
+                                   Vec8 none, Vec8* dist) noexcept {
+  for (int v = 0; v < kVecs8; ++v) {
+    const Vec8 by_rise = (mx[v] - c[v]) > t ? d : none;
+    const Vec8 by_drop = (c[v] - mn[v]) > t ? d : none;
+    const Vec8 candidate = by_drop < by_rise ? by_drop : by_rise;
+    dist[v] = candidate < dist[v] ? candidate : dist[v];
+  }
+}
+
+FOOTHOLD_VEC_INLINE void storeDropRise(const RowContext& row, int q, std::size_t disc,
+                                       const Vec8* c, const Vec8* mn, const Vec8* mx) noexcept {
+  double* drop = row.out + (idx(Descriptor::kDropFoot) + 2 * disc) * row.cols + q * kChunk;
+  double* rise = drop + row.cols;
+  for (int v = 0; v < kVecs8; ++v) {
+    store(drop + v * kLanes8, c[v] - mn[v]);
+    store(rise + v * kLanes8, mx[v] - c[v]);
+  }
+}
 
 FOOTHOLD_DESCRIPTOR_CLONES
-void edgeRow(const RowContext& row, const DescriptorWorkspace& ws) {
-  constexpr int kGroup = kEdgeVecs * kLanes;
-  const double none = ws.params_.edge_max_distance;
-  const Vec none_v = broadcast(none);
-  const Vec t = broadcast(ws.params_.edge_threshold);
-  const std::ptrdiff_t* offsets = ws.edge_offsets_.data();
-  const std::size_t levels = ws.edge_level_end_.size();
-  for (int q = 0; q < row.chunks * (kVecs / kEdgeVecs); ++q) {
-    const double* zc = row.zc + q * kGroup;
-    Vec c[kEdgeVecs], dist[kEdgeVecs];
-    VecMask unknown[kEdgeVecs];
-    for (int v = 0; v < kEdgeVecs; ++v) {
-      c[v] = load(zc + v * kLanes);
-      dist[v] = none_v;
-      unknown[v] = c[v] != c[v];
+void discsAndEdgeRow(const RowContext& row, const DescriptorWorkspace& ws) {
+  const std::ptrdiff_t* offsets = ws.reach_offsets_.data();
+  const std::size_t levels = ws.level_end_.size();
+  const std::size_t edge_levels = ws.edge_levels_;
+  const Vec8 t = broadcast8(ws.params_.edge_threshold);
+  const Vec8 none = broadcast8(ws.params_.edge_max_distance);
+  const Vec8 unknown = broadcast8(-1.0);
+  for (int q = 0; q < row.chunks; ++q) {
+    const double* zc = row.zc + q * kChunk;
+    Vec8 c[kVecs8], mn[kVecs8], mx[kVecs8], dist[kVecs8];
+    for (int v = 0; v < kVecs8; ++v) {
+      c[v] = load8(zc + v * kLanes8);
+      mn[v] = c[v];
+      mx[v] = c[v];
+      // An unknown centre searches nothing (its result is NaN whatever dist is).
+      dist[v] = c[v] == c[v] ? none : unknown;
     }
-    // A cell whose drop and rise within disc k are both ≤ t has no edge in
-    // that disc: when all cells of the group are so, start beyond it.
-    std::size_t level = 0;
-    for (int k = 2; k >= 0; --k) {
-      const double* drop = row.out + (idx(Descriptor::kDropFoot) + 2 * k) * row.cols + q * kGroup;
-      const double* rise = drop + row.cols;
-      bool quiet = true;
-      for (int v = 0; v < kEdgeVecs; ++v) {
-        quiet = quiet && allSet(~((load(drop + v * kLanes) > t) | (load(rise + v * kLanes) > t)));
-      }
-      if (quiet) {
-        level = ws.edge_start_[static_cast<std::size_t>(k)];
-        break;
-      }
+    bool searching = edge_levels > 0 && largestLane(dist) > 0.0;
+    std::size_t disc = 0;
+    for (; disc < 3 && ws.disc_levels_[disc] == 0; ++disc)
+      storeDropRise(row, q, disc, c, mn, mx);
+    std::size_t o = 0, r = 0;
+    for (std::size_t level = 0; level < levels && (searching || disc < 3); ++level) {
+      const std::size_t o_end = ws.level_end_[level];
+      extendExtremes(zc, offsets, o, o_end, mn, mx);
+      o = o_end;
+      if (searching) markEdges(c, mn, mx, t, broadcast8(ws.level_distance_[level]), none, dist);
+      if (level + 1 < ws.range_end_[r]) continue;
+      ++r;
+      // Whether a cell still has no edge is asked only at the end of a
+      // range: the answer is a reduction over the chunk, dearer than marking
+      // a few more distances (the rough 400 × 400 map measured 8.1 ms with a
+      // test after every distance, 7.6 ms with one every four, 7.7 ms every
+      // eight).
+      searching =
+          searching && level + 1 < edge_levels && largestLane(dist) > ws.level_distance_[level];
+      for (; disc < 3 && ws.disc_levels_[disc] == level + 1; ++disc)
+        storeDropRise(row, q, disc, c, mn, mx);
     }
-    std::size_t o = level == 0 ? 0 : ws.edge_level_end_[level - 1];
-    for (; level < levels; ++level) {
-      const Vec d = broadcast(ws.edge_[o].distance);
-      for (; o < ws.edge_level_end_[level]; ++o) {
-        const double* zn = zc + offsets[o];
-        for (int v = 0; v < kEdgeVecs; ++v) {
-          const Vec candidate = vabs(load(zn + v * kLanes) - c[v]) > t ? d : none_v;
-          dist[v] = candidate < dist[v] ? candidate : dist[v];
-        }
-      }
-      bool done = true;
-      for (int v = 0; v < kEdgeVecs; ++v) {
-        done = done && allSet((dist[v] <= d) | unknown[v]);
-      }
-      if (done) break;
-    }
-    double* out = row.out + idx(Descriptor::kEdgeDistance) * row.cols + q * kGroup;
-    for (int v = 0; v < kEdgeVecs; ++v) {
-      store(out + v * kLanes, dist[v] + (c[v] - c[v]));  // NaN when the centre is unknown
+    double* out = row.out + idx(Descriptor::kEdgeDistance) * row.cols + q * kChunk;
+    for (int v = 0; v < kVecs8; ++v) {
+      store(out + v * kLanes8, dist[v] + (c[v] - c[v]));  // NaN when the centre is unknown
     }
   }
 }
@@ -609,15 +626,12 @@ DescriptorVector computeDescriptors(const HeightGrid& map, const CertaintyGrid* 
 
   // Window sums, level by level, raster order within a level.
   double s = 0.0, a = 0.0;
+  std::size_t k = 0;
   for (int level = 0; level < 3; ++level) {
-    const int h = kHalfWidth[2];
-    for (int di = -h; di <= h; ++di) {
-      for (int dj = -h; dj <= h; ++dj) {
-        if ((di == 0 && dj == 0) || sumLevel(di, dj) != level) continue;
-        const double d = zc - heightOrNaN(map, i + di, j + dj);
-        s += d;
-        a += std::fabs(d);
-      }
+    for (; k < static_cast<std::size_t>(kLevelEnd[level]); ++k) {
+      const double d = zc - heightOrNaN(map, i + kSumOffsets[k].di, j + kSumOffsets[k].dj);
+      s += d;
+      a += std::fabs(d);
     }
     out[2 * level] = s / kOtherCells[level];
     out[2 * level + 1] = a / kOtherCells[level];
@@ -749,9 +763,8 @@ void computeDescriptorBlock(const HeightGrid& map, const CertaintyGrid* certaint
         in_place ? out.values.data() + static_cast<std::size_t>(r) * cols : ws.row_out_.data();
     row.cols = in_place ? cells : static_cast<std::size_t>(padded_cols);
     windowSumsRow(row, ws);
-    dropRiseRow(row, ws);
+    discsAndEdgeRow(row, ws);
     planeRow(row, ws, second_moment);
-    edgeRow(row, ws);
 
     // Certainty; and every descriptor NaN for cells off the map.
     const int i = first.row + r;

@@ -109,23 +109,25 @@ class DescriptorWorkspace {
   struct Offset {
     int di = 0;
     int dj = 0;
-    double distance = 0.0;  ///< [m] in edge_; di² + dj² [cells²] in disc_
+    double r2 = 0.0;  ///< di² + dj² [cells²]
   };
   TerrainDescriptorParams params_{};
   double resolution_ = 0.0;
   bool prepared_ = false;
-  int pad_ = 0;                    ///< cells of margin around a block
-  std::array<int, 3> disc_end_{};  ///< disc offsets [0, disc_end_[k]) lie in radius k
-  std::vector<Offset> disc_;       ///< offsets within 3 cm (the largest disc), by distance
-  std::vector<Offset> edge_;       ///< offsets within the edge radius, by distance
-  std::vector<std::size_t> edge_level_end_;    ///< ends of groups of equal distance in edge_
-  std::array<std::size_t, 3> edge_start_{};    ///< first level of edge_ beyond disc radius k
-  std::vector<double> padded_;                 ///< heights of the block plus margin
-  std::vector<double> row_out_;                ///< one row of every descriptor, padded
-  std::ptrdiff_t stride_ = 0;                  ///< row stride of padded_ the tables below use
-  std::vector<std::ptrdiff_t> sum_offsets_;    ///< 9 × 9 window-sum offsets, level by level
-  std::vector<std::ptrdiff_t> disc_offsets_;   ///< disc_ as offsets into padded_
-  std::vector<std::ptrdiff_t> edge_offsets_;   ///< edge_ as offsets into padded_
+  int pad_ = 0;  ///< cells of margin around a block
+  /// Offsets within the largest disc or the edge radius, by distance (ties in
+  /// raster order), grouped into levels of equal distance.
+  std::vector<Offset> reach_;
+  std::vector<std::size_t> level_end_;  ///< end in reach_ of each level
+  std::vector<double> level_distance_;  ///< [m] each level's distance, at most the edge radius
+  std::size_t edge_levels_ = 0;         ///< the first levels, within the edge radius
+  std::array<std::size_t, 3> disc_levels_{};  ///< disc k holds the first disc_levels_[k] levels
+  std::vector<std::size_t> range_end_;       ///< ends of the ranges of levels the edge search tests
+  std::vector<double> padded_;               ///< heights of the block plus margin
+  std::vector<double> row_out_;              ///< one row of every descriptor, padded
+  std::ptrdiff_t stride_ = 0;                ///< row stride of padded_ the tables below use
+  std::vector<std::ptrdiff_t> sum_offsets_;  ///< 9 × 9 window-sum offsets, level by level
+  std::vector<std::ptrdiff_t> reach_offsets_;  ///< reach_ as offsets into padded_
   std::vector<std::ptrdiff_t> plane_offsets_;  ///< plane window, raster order
 };
 
