@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "foothold/features/terrain_coefficients.hpp"
@@ -86,12 +87,34 @@ void BM_SingleCell(benchmark::State& state) {
 }
 BENCHMARK(BM_SingleCell);
 
-// The whole descriptor set over a 400 × 400 map (items/s = cells/s). `flat`
-// is the edge search's worst case: no edge anywhere, so every cell searches
-// the whole 4 cm disc.
-void BM_DescriptorsWholeMap400(benchmark::State& state, bool flat) {
+enum class DescriptorGround { kRough, kFlat, kShadowed };
+
+// The descriptors' benchmark ground: `flat` is the edge search's worst case
+// (no edge anywhere, so every cell searches the whole 4 cm disc);
+// `shadowed` is the rough map with unknown patches of 3 × 6 cells at 0.5 %
+// of the cells (about 8 % unknown), as a sensor's shadows leave them, so
+// that many neighbourhoods are incomplete.
+foothold::HeightGrid descriptorGround(DescriptorGround ground) {
   foothold::HeightGrid map = roughMap(400, 400);
-  if (flat) map.fill(0.01);
+  if (ground == DescriptorGround::kFlat) map.fill(0.01);
+  if (ground == DescriptorGround::kShadowed) {
+    std::mt19937 rng(kSeed + 1);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int i = 0; i < map.rows(); ++i) {
+      for (int j = 0; j < map.cols(); ++j) {
+        if (unit(rng) >= 0.005) continue;
+        for (int di = 0; di < 3 && i + di < map.rows(); ++di)
+          for (int dj = 0; dj < 6 && j + dj < map.cols(); ++dj)
+            map(i + di, j + dj) = std::numeric_limits<double>::quiet_NaN();
+      }
+    }
+  }
+  return map;
+}
+
+// The whole descriptor set over a 400 × 400 map (items/s = cells/s).
+void BM_DescriptorsWholeMap400(benchmark::State& state, DescriptorGround ground) {
+  const foothold::HeightGrid map = descriptorGround(ground);
   foothold::DescriptorWorkspace workspace;
   foothold::DescriptorBlock out;
   const foothold::TerrainDescriptorParams params;
@@ -103,13 +126,16 @@ void BM_DescriptorsWholeMap400(benchmark::State& state, bool flat) {
   }
   state.SetItemsProcessed(state.iterations() * 400 * 400);
 }
-BENCHMARK_CAPTURE(BM_DescriptorsWholeMap400, rough, false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_DescriptorsWholeMap400, flat, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DescriptorsWholeMap400, rough, DescriptorGround::kRough)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DescriptorsWholeMap400, flat, DescriptorGround::kFlat)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DescriptorsWholeMap400, shadowed, DescriptorGround::kShadowed)
+    ->Unit(benchmark::kMicrosecond);
 
 // Descriptors of a 15 × 15 window (the selection window) at random places.
-void BM_DescriptorsWindow15(benchmark::State& state, bool flat) {
-  foothold::HeightGrid map = roughMap(400, 400);
-  if (flat) map.fill(0.01);
+void BM_DescriptorsWindow15(benchmark::State& state, DescriptorGround ground) {
+  const foothold::HeightGrid map = descriptorGround(ground);
   foothold::DescriptorWorkspace workspace;
   foothold::DescriptorBlock out;
   const foothold::TerrainDescriptorParams params;
@@ -128,8 +154,9 @@ void BM_DescriptorsWindow15(benchmark::State& state, bool flat) {
   }
   state.SetItemsProcessed(state.iterations() * 15 * 15);
 }
-BENCHMARK_CAPTURE(BM_DescriptorsWindow15, rough, false);
-BENCHMARK_CAPTURE(BM_DescriptorsWindow15, flat, true);
+BENCHMARK_CAPTURE(BM_DescriptorsWindow15, rough, DescriptorGround::kRough);
+BENCHMARK_CAPTURE(BM_DescriptorsWindow15, flat, DescriptorGround::kFlat);
+BENCHMARK_CAPTURE(BM_DescriptorsWindow15, shadowed, DescriptorGround::kShadowed);
 
 void BM_DescriptorsSingleCell(benchmark::State& state) {
   const foothold::HeightGrid map = roughMap(400, 400);

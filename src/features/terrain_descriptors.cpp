@@ -214,7 +214,9 @@ std::array<double, 2> partialPlane(const Height& height, double zc, int w,
 
 /// Where the centre is known but a complete-window result is NaN (an
 /// unknown or off-map cell in the window), the means and the plane over the
-/// known cells instead. `out[d * stride]` is descriptor d of the cell.
+/// known cells instead (the block kernels do the same on vectors:
+/// knownCellMeansChunk, knownCellPlane). `out[d * stride]` is descriptor d
+/// of the cell.
 template <class Height>
 void completeFromKnownCells(const Height& height, double zc, int w, double resolution, double* out,
                             std::size_t stride) noexcept {
@@ -404,6 +406,56 @@ struct RowContext {
   std::size_t cols;  // distance between descriptors in `out`
 };
 
+/// The sum of a chunk's lanes: NaN when a lane is NaN or infinite.
+FOOTHOLD_VEC_INLINE double sumOfLanes(const Vec8* v) noexcept {
+  Vec8 sum = v[0];
+  for (int k = 1; k < kVecs8; ++k)
+    sum += v[k];
+  double total = 0.0;
+  for (int l = 0; l < kLanes8; ++l)
+    total += sum[l] * 0.0;
+  return total;
+}
+
+/// The window means of chunk q over the known cells of each window, as
+/// partialWindowMeans() takes them: an unknown cell adds 0 to the sums (and
+/// s + 0 = s: a sum that starts at +0 is never −0), and a level with fewer
+/// than half of its cells known is NaN. A complete window gives its sums
+/// divided by the same count as before.
+FOOTHOLD_VEC_INLINE void knownCellMeansChunk(const RowContext& row, const DescriptorWorkspace& ws,
+                                             int q) noexcept {
+  const std::ptrdiff_t* offsets = ws.sum_offsets_.data();
+  const double* zc = row.zc + q * kChunk;
+  const Vec8 zero = broadcast8(0.0), one = broadcast8(1.0), nan = broadcast8(kNaN);
+  Vec8 c[kVecs8], s[kVecs8], a[kVecs8], n[kVecs8];
+  for (int v = 0; v < kVecs8; ++v) {
+    c[v] = load8(zc + v * kLanes8);
+    s[v] = zero;
+    a[v] = zero;
+    n[v] = zero;
+  }
+  int o = 0;
+  for (int level = 0; level < 3; ++level) {
+    for (; o < kLevelEnd[level]; ++o) {
+      const double* zn = zc + offsets[o];
+      for (int v = 0; v < kVecs8; ++v) {
+        const Vec8 x = load8(zn + v * kLanes8);
+        const Vec8 d = x == x ? c[v] - x : zero;
+        s[v] += d;
+        a[v] += vabs8(d);
+        n[v] += x == x ? one : zero;
+      }
+    }
+    double* k1 = row.out + static_cast<std::size_t>(2 * level) * row.cols + q * kChunk;
+    double* k2 = k1 + row.cols;
+    const Vec8 m = broadcast8(kOtherCells[level]);
+    for (int v = 0; v < kVecs8; ++v) {
+      store(k1 + v * kLanes8, n[v] + n[v] >= m ? s[v] / n[v] : nan);
+      store(k2 + v * kLanes8, n[v] + n[v] >= m ? a[v] / n[v] : nan);
+    }
+  }
+}
+
 FOOTHOLD_DESCRIPTOR_CLONES
 void windowSumsRow(const RowContext& row, const DescriptorWorkspace& ws) {
   const std::ptrdiff_t* offsets = ws.sum_offsets_.data();
@@ -433,6 +485,62 @@ void windowSumsRow(const RowContext& row, const DescriptorWorkspace& ws) {
         store(k2 + v * kLanes8, a[v] / m);
       }
     }
+    // An unknown cell in some window makes its sums NaN: then the chunk's
+    // means are taken again over the known cells.
+    if (std::isnan(sumOfLanes(s))) knownCellMeansChunk(row, ws, q);
+  }
+}
+
+/// The plane over the known cells of the windows of four cells, as
+/// partialPlane() fits it, for those of them whose complete-window slope or
+/// residual is NaN and whose centre is known. An unknown cell adds 0 to every
+/// sum, which leaves a sum as it is (a sum that starts at +0 is never −0).
+FOOTHOLD_VEC_INLINE void knownCellPlane(const double* zc, const DescriptorWorkspace& ws,
+                                        double* slope, double* rms) noexcept {
+  const int w = ws.params_.plane_half_width;
+  const double res = ws.resolution_;
+  const std::ptrdiff_t* offsets = ws.plane_offsets_.data();
+  const Vec zero = broadcast(0.0), one = broadcast(1.0);
+  const Vec c = load(zc);
+  Vec n = zero, sx = zero, sy = zero, sxx = zero, sxy = zero, syy = zero;
+  Vec sd = zero, sxd = zero, syd = zero, sdd = zero;
+  int o = 0;
+  for (int di = -w; di <= w; ++di) {
+    for (int dj = -w; dj <= w; ++dj, ++o) {
+      const double x = dj * res;
+      const double y = di * res;
+      const Vec z = load(zc + offsets[o]);
+      const Vec d = z == z ? z - c : zero;
+      n += z == z ? one : zero;
+      sx += z == z ? broadcast(x) : zero;
+      sy += z == z ? broadcast(y) : zero;
+      sxx += z == z ? broadcast(x * x) : zero;
+      sxy += z == z ? broadcast(x * y) : zero;
+      syy += z == z ? broadcast(y * y) : zero;
+      sd += d;
+      sxd += x * d;
+      syd += y * d;
+      sdd += d * d;
+    }
+  }
+  const Vec mx = sx / n, my = sy / n, md = sd / n;
+  const Vec cxx = sxx - sx * mx, cyy = syy - sy * my, cxy = sxy - sx * my;
+  const Vec cxd = sxd - sx * md, cyd = syd - sy * md, cdd = sdd - sd * md;
+  const Vec det = cxx * cyy - cxy * cxy;
+  const Vec gx = (cyy * cxd - cxy * cyd) / det;
+  const Vec gy = (cxx * cyd - cxy * cxd) / det;
+  const Vec ss = cdd - gx * cxd - gy * cyd;
+  const Vec clamped = ss < zero ? zero : ss;
+  const Vec g2 = gx * gx + gy * gy;
+  const Vec det_floor = 1e-9 * cxx * cyy;
+  const double cells = static_cast<double>((2 * w + 1) * (2 * w + 1));
+  for (int l = 0; l < kLanes; ++l) {
+    if (std::isnan(zc[l]) || !(std::isnan(slope[l]) || std::isnan(rms[l]))) continue;
+    // The tests of partialPlane(): more than half of the window known, and
+    // the known cells not on one line.
+    const bool fit = 2.0 * n[l] >= cells && det[l] > det_floor[l];
+    slope[l] = fit ? std::atan(std::sqrt(g2[l])) : kNaN;
+    rms[l] = fit ? std::sqrt(clamped[l] / n[l]) : kNaN;
   }
 }
 
@@ -480,10 +588,13 @@ void planeRow(const RowContext& row, const DescriptorWorkspace& ws, double secon
       const Vec ss = s2[v] - mean * sz[v] - gx * sx[v] - gy * sy[v];
       const Vec clamped = ss < zero ? zero : ss;  // NaN passes through
       const Vec g2 = gx * gx + gy * gy;
+      bool incomplete = false;
       for (int l = 0; l < kLanes; ++l) {
         rms[v * kLanes + l] = std::sqrt(clamped[l] / cells);
         slope[v * kLanes + l] = std::atan(std::sqrt(g2[l]));
+        incomplete = incomplete || std::isnan(sz[v][l]);
       }
+      if (incomplete) knownCellPlane(zc + v * kLanes, ws, slope + v * kLanes, rms + v * kLanes);
     }
   }
 }
@@ -773,9 +884,6 @@ void computeDescriptorBlock(const HeightGrid& map, const CertaintyGrid* certaint
       const int j = first.col + c;
       if (g.contains({i, j})) {
         cert[c] = certaintyAt(certainty, i, j);
-        const double* zc = row.zc + c;
-        completeFromKnownCells([zc, width](int di, int dj) { return zc[di * width + dj]; }, *zc,
-                               ws.params_.plane_half_width, res, row.out + c, row.cols);
       } else {
         for (std::size_t d = 0; d < kCount; ++d)
           row.out[d * row.cols + c] = kNaN;
