@@ -6,10 +6,13 @@
 #include <limits>
 #include <string>
 
+#include "arctan.hpp"
 #include "foothold/core/error.hpp"
 
 namespace foothold {
 namespace {
+
+using features_detail::arctanNonNegative;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kCount = kDescriptorCount;
@@ -209,7 +212,7 @@ std::array<double, 2> partialPlane(const Height& height, double zc, int w,
   const double gx = (cyy * cxd - cxy * cyd) / det;
   const double gy = (cxx * cyd - cxy * cxd) / det;
   const double ss = cdd - gx * cxd - gy * cyd;
-  return {std::atan(std::sqrt(gx * gx + gy * gy)), std::sqrt((ss < 0.0 ? 0.0 : ss) / n)};
+  return {arctanNonNegative(std::sqrt(gx * gx + gy * gy)), std::sqrt((ss < 0.0 ? 0.0 : ss) / n)};
 }
 
 /// Where the centre is known but a complete-window result is NaN (an
@@ -539,7 +542,7 @@ FOOTHOLD_VEC_INLINE void knownCellPlane(const double* zc, const DescriptorWorksp
     // The tests of partialPlane(): more than half of the window known, and
     // the known cells not on one line.
     const bool fit = 2.0 * n[l] >= cells && det[l] > det_floor[l];
-    slope[l] = fit ? std::atan(std::sqrt(g2[l])) : kNaN;
+    slope[l] = fit ? arctanNonNegative(std::sqrt(g2[l])) : kNaN;
     rms[l] = fit ? std::sqrt(clamped[l] / n[l]) : kNaN;
   }
 }
@@ -588,12 +591,17 @@ void planeRow(const RowContext& row, const DescriptorWorkspace& ws, double secon
       const Vec ss = s2[v] - mean * sz[v] - gx * sx[v] - gy * sy[v];
       const Vec clamped = ss < zero ? zero : ss;  // NaN passes through
       const Vec g2 = gx * gx + gy * gy;
-      bool incomplete = false;
+      const Vec mean_square = clamped / n;
+      Vec root_mean_square, gradient;
+      double lanes = 0.0;  // NaN when a lane's window is incomplete
       for (int l = 0; l < kLanes; ++l) {
-        rms[v * kLanes + l] = std::sqrt(clamped[l] / cells);
-        slope[v * kLanes + l] = std::atan(std::sqrt(g2[l]));
-        incomplete = incomplete || std::isnan(sz[v][l]);
+        root_mean_square[l] = std::sqrt(mean_square[l]);
+        gradient[l] = std::sqrt(g2[l]);
+        lanes += sz[v][l] * 0.0;
       }
+      store(rms + v * kLanes, root_mean_square);
+      store(slope + v * kLanes, arctanNonNegative(gradient));
+      const bool incomplete = std::isnan(lanes);
       if (incomplete) knownCellPlane(zc + v * kLanes, ws, slope + v * kLanes, rms + v * kLanes);
     }
   }
@@ -789,7 +797,7 @@ DescriptorVector computeDescriptors(const HeightGrid& map, const CertaintyGrid* 
     // Σ e² = Σ d² − (the part the plane explains), by the normal equations.
     const double ss = s2 - mean * sz - gx * sx - gy * sy;
     out[idx(Descriptor::kPlaneRms)] = std::sqrt((ss < 0.0 ? 0.0 : ss) / cells);
-    out[idx(Descriptor::kSlope)] = std::atan(std::sqrt(gx * gx + gy * gy));
+    out[idx(Descriptor::kSlope)] = arctanNonNegative(std::sqrt(gx * gx + gy * gy));
   }
   completeFromKnownCells([&](int di, int dj) { return heightOrNaN(map, i + di, j + dj); }, zc,
                          params.plane_half_width, res, out.data(), 1);
