@@ -338,10 +338,8 @@ typedef long long VecMask __attribute__((vector_size(32)));
 constexpr int kLanes = 4;
 constexpr int kVecs = 4;  // vectors per chunk
 constexpr int kChunk = kLanes * kVecs;
-// Eight lanes for the window sums and for drop, rise and the edge search: one
-// register on AVX-512, two or four elsewhere. The plane keeps four: eight
-// measured no faster for its five accumulators (docs/performance.md,
-// "Terrain descriptors").
+// Eight lanes for every kernel (the known-cell plane, rarely needed, takes
+// four): one register on AVX-512, two or four elsewhere.
 typedef double Vec8 __attribute__((vector_size(64)));
 typedef long long VecMask8 __attribute__((vector_size(64)));
 constexpr int kLanes8 = 8;
@@ -549,17 +547,17 @@ FOOTHOLD_VEC_INLINE void knownCellPlane(const double* zc, const DescriptorWorksp
 
 FOOTHOLD_DESCRIPTOR_CLONES
 void planeRow(const RowContext& row, const DescriptorWorkspace& ws, double second_moment) {
-  constexpr int kPlaneVecs = 2;  // four accumulators: fewer cells fit in registers
+  constexpr int kPlaneVecs = kVecs8;
   const int w = ws.params_.plane_half_width;
   const double res = ws.resolution_;
   const double cells = static_cast<double>((2 * w + 1) * (2 * w + 1));
   const std::ptrdiff_t* offsets = ws.plane_offsets_.data();
-  for (int q = 0; q < row.chunks * (kVecs / kPlaneVecs); ++q) {
-    const double* zc = row.zc + q * kPlaneVecs * kLanes;
-    Vec c[kPlaneVecs], sz[kPlaneVecs], sx[kPlaneVecs], sy[kPlaneVecs], s2[kPlaneVecs];
+  for (int q = 0; q < row.chunks * (kVecs8 / kPlaneVecs); ++q) {
+    const double* zc = row.zc + q * kPlaneVecs * kLanes8;
+    Vec8 c[kPlaneVecs], sz[kPlaneVecs], sx[kPlaneVecs], sy[kPlaneVecs], s2[kPlaneVecs];
     for (int v = 0; v < kPlaneVecs; ++v) {
-      c[v] = load(zc + v * kLanes);
-      sz[v] = broadcast(0.0);
+      c[v] = load8(zc + v * kLanes8);
+      sz[v] = broadcast8(0.0);
       sx[v] = sz[v];
       sy[v] = sz[v];
       s2[v] = sz[v];
@@ -567,11 +565,11 @@ void planeRow(const RowContext& row, const DescriptorWorkspace& ws, double secon
     int o = 0;
     for (int di = -w; di <= w; ++di) {
       for (int dj = -w; dj <= w; ++dj, ++o) {
-        const Vec x = broadcast(dj * res);
-        const Vec y = broadcast(di * res);
+        const Vec8 x = broadcast8(dj * res);
+        const Vec8 y = broadcast8(di * res);
         const double* zn = zc + offsets[o];
         for (int v = 0; v < kPlaneVecs; ++v) {
-          const Vec d = load(zn + v * kLanes) - c[v];
+          const Vec8 d = load8(zn + v * kLanes8) - c[v];
           sz[v] += d;
           sx[v] += x * d;
           sy[v] += y * d;
@@ -579,30 +577,33 @@ void planeRow(const RowContext& row, const DescriptorWorkspace& ws, double secon
         }
       }
     }
-    double* slope = row.out + idx(Descriptor::kSlope) * row.cols + q * kPlaneVecs * kLanes;
-    double* rms = row.out + idx(Descriptor::kPlaneRms) * row.cols + q * kPlaneVecs * kLanes;
-    const Vec m = broadcast(second_moment);
-    const Vec n = broadcast(cells);
-    const Vec zero = broadcast(0.0);
+    double* slope = row.out + idx(Descriptor::kSlope) * row.cols + q * kPlaneVecs * kLanes8;
+    double* rms = row.out + idx(Descriptor::kPlaneRms) * row.cols + q * kPlaneVecs * kLanes8;
+    const Vec8 m = broadcast8(second_moment);
+    const Vec8 n = broadcast8(cells);
+    const Vec8 zero = broadcast8(0.0);
     for (int v = 0; v < kPlaneVecs; ++v) {
-      const Vec gx = sx[v] / m;
-      const Vec gy = sy[v] / m;
-      const Vec mean = sz[v] / n;
-      const Vec ss = s2[v] - mean * sz[v] - gx * sx[v] - gy * sy[v];
-      const Vec clamped = ss < zero ? zero : ss;  // NaN passes through
-      const Vec g2 = gx * gx + gy * gy;
-      const Vec mean_square = clamped / n;
-      Vec root_mean_square, gradient;
+      const Vec8 gx = sx[v] / m;
+      const Vec8 gy = sy[v] / m;
+      const Vec8 mean = sz[v] / n;
+      const Vec8 ss = s2[v] - mean * sz[v] - gx * sx[v] - gy * sy[v];
+      const Vec8 clamped = ss < zero ? zero : ss;  // NaN passes through
+      const Vec8 g2 = gx * gx + gy * gy;
+      const Vec8 mean_square = clamped / n;
+      Vec8 root_mean_square, gradient;
       double lanes = 0.0;  // NaN when a lane's window is incomplete
-      for (int l = 0; l < kLanes; ++l) {
+      for (int l = 0; l < kLanes8; ++l) {
         root_mean_square[l] = std::sqrt(mean_square[l]);
         gradient[l] = std::sqrt(g2[l]);
         lanes += sz[v][l] * 0.0;
       }
-      store(rms + v * kLanes, root_mean_square);
-      store(slope + v * kLanes, arctanNonNegative(gradient));
+      store(rms + v * kLanes8, root_mean_square);
+      store(slope + v * kLanes8, arctanNonNegative(gradient));
       const bool incomplete = std::isnan(lanes);
-      if (incomplete) knownCellPlane(zc + v * kLanes, ws, slope + v * kLanes, rms + v * kLanes);
+      if (incomplete) {
+        for (int h = 0; h < kLanes8; h += kLanes)
+          knownCellPlane(zc + v * kLanes8 + h, ws, slope + v * kLanes8 + h, rms + v * kLanes8 + h);
+      }
     }
   }
 }
