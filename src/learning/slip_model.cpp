@@ -72,59 +72,68 @@ void checkInputNames(const std::vector<std::string>& names, const char* what) {
 }
 
 // predictColumns() predicts kGroupCells cells at a time where the compiler
-// can target AVX2 (GCC on x86-64; the CPU is asked at run time): z holds one
-// value per cell of the group and the basis below is walked once per group
-// with element-wise operations, so that each cell sees exactly the operations
-// of predictRow() in the same order (the module is built with
-// -ffp-contract=off) while the CPU keeps several independent sums in flight.
-// Elsewhere it predicts cell by cell. The 32-byte vectors never cross a call
-// that is not inlined into the AVX2 function, so the ABI note GCC gives for
-// them does not apply.
+// can target AVX2 or AVX-512 (GCC on x86-64; the CPU is asked at run time,
+// and the widest vectors it runs are used): z holds one value per cell of
+// the group and the basis below is walked once per group with element-wise
+// operations, so that each cell sees exactly the operations of predictRow()
+// in the same order (the module is built with -ffp-contract=off), on vectors
+// of four doubles as of eight, while the CPU keeps several independent sums
+// in flight. Elsewhere it predicts cell by cell. The vectors never cross a
+// call that is not inlined into the AVX2 or AVX-512 function, so the ABI
+// note GCC gives for them does not apply.
 #if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(__clang__)
 #define FOOTHOLD_SLIP_GROUPS 1
 #pragma GCC diagnostic ignored "-Wpsabi"
-typedef double Vec __attribute__((vector_size(32)));
-typedef long long VecMask __attribute__((vector_size(32)));
-constexpr std::size_t kLanes = 4;
-constexpr std::size_t kGroupVecs = 4;
-constexpr std::size_t kGroupCells = kLanes * kGroupVecs;
+typedef double Vec4 __attribute__((vector_size(32)));  // AVX2
+typedef double Vec8 __attribute__((vector_size(64)));  // AVX-512
+constexpr std::size_t kGroupCells = 16;
 
-// The values of a group of cells, with the element-wise operations the basis uses.
+// The values of a group of cells, with the element-wise operations the basis
+// uses, on vectors of type V.
+template <class V>
 struct Lanes {
-  std::array<Vec, kGroupVecs> v;
+  static constexpr std::size_t kLanes = sizeof(V) / sizeof(double);
+  static constexpr std::size_t kVecs = kGroupCells / kLanes;
+  std::array<V, kVecs> v;
 };
-[[gnu::always_inline]] inline Lanes operator*(const Lanes& a, const Lanes& b) noexcept {
-  Lanes r;
-  for (std::size_t k = 0; k < kGroupVecs; ++k)
+template <class V>
+[[gnu::always_inline]] inline Lanes<V> operator*(const Lanes<V>& a, const Lanes<V>& b) noexcept {
+  Lanes<V> r;
+  for (std::size_t k = 0; k < Lanes<V>::kVecs; ++k)
     r.v[k] = a.v[k] * b.v[k];
   return r;
 }
-[[gnu::always_inline]] inline Lanes operator*(double a, const Lanes& b) noexcept {
-  Lanes r;
-  for (std::size_t k = 0; k < kGroupVecs; ++k)
+template <class V>
+[[gnu::always_inline]] inline Lanes<V> operator*(double a, const Lanes<V>& b) noexcept {
+  Lanes<V> r;
+  for (std::size_t k = 0; k < Lanes<V>::kVecs; ++k)
     r.v[k] = a * b.v[k];
   return r;
 }
-[[gnu::always_inline]] inline Lanes operator-(const Lanes& a, double b) noexcept {
-  Lanes r;
-  for (std::size_t k = 0; k < kGroupVecs; ++k)
+template <class V>
+[[gnu::always_inline]] inline Lanes<V> operator-(const Lanes<V>& a, double b) noexcept {
+  Lanes<V> r;
+  for (std::size_t k = 0; k < Lanes<V>::kVecs; ++k)
     r.v[k] = a.v[k] - b;
   return r;
 }
-[[gnu::always_inline]] inline Lanes& operator+=(Lanes& a, const Lanes& b) noexcept {
-  for (std::size_t k = 0; k < kGroupVecs; ++k)
+template <class V>
+[[gnu::always_inline]] inline Lanes<V>& operator+=(Lanes<V>& a, const Lanes<V>& b) noexcept {
+  for (std::size_t k = 0; k < Lanes<V>::kVecs; ++k)
     a.v[k] += b.v[k];
   return a;
 }
-[[gnu::always_inline]] inline Lanes& operator+=(Lanes& a, double b) noexcept {
-  for (std::size_t k = 0; k < kGroupVecs; ++k)
+template <class V>
+[[gnu::always_inline]] inline Lanes<V>& operator+=(Lanes<V>& a, double b) noexcept {
+  for (std::size_t k = 0; k < Lanes<V>::kVecs; ++k)
     a.v[k] += b;
   return a;
 }
-[[gnu::always_inline]] inline Lanes positivePart(const Lanes& h) noexcept {
-  Lanes r;
-  for (std::size_t k = 0; k < kGroupVecs; ++k)
-    r.v[k] = h.v[k] > 0.0 ? h.v[k] : Vec{};
+template <class V>
+[[gnu::always_inline]] inline Lanes<V> positivePart(const Lanes<V>& h) noexcept {
+  Lanes<V> r;
+  for (std::size_t k = 0; k < Lanes<V>::kVecs; ++k)
+    r.v[k] = h.v[k] > 0.0 ? h.v[k] : V{};
   return r;
 }
 #else
@@ -205,25 +214,32 @@ struct GroupModel {
   double slip_max;
 };
 
-bool cpuHasAvx2() noexcept {
-  static const bool avx2 = [] {
+/// The widest vectors this CPU runs: 8 (AVX-512), 4 (AVX2) or 0 (neither).
+int groupLanes() noexcept {
+  static const int lanes = [] {
     __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") != 0;
+    if (__builtin_cpu_supports("avx512f")) return 8;
+    return __builtin_cpu_supports("avx2") ? 4 : 0;
   }();
-  return avx2;
+  return lanes;
 }
 
-[[gnu::target("avx2")]] void predictGroups(const GroupModel& m,
-                                           std::span<const std::span<const double>> columns,
-                                           std::span<double> out) noexcept {
+template <class V>
+[[gnu::always_inline]] inline void predictGroupsOn(const GroupModel& m,
+                                                   std::span<const std::span<const double>> columns,
+                                                   std::span<double> out) noexcept {
+  constexpr std::size_t kLanes = Lanes<V>::kLanes, kVecs = Lanes<V>::kVecs;
   const std::size_t d = m.shape.dims;
   const double* c = m.coefficients;
-  std::array<Lanes, kMaxSlipModelInputs> z;
+  std::array<Lanes<V>, kMaxSlipModelInputs> z;
   for (std::size_t first = 0; first < out.size(); first += kGroupCells) {
     // The lanes past the last cell compute from zeros and are not written.
     const std::size_t cells = std::min(kGroupCells, out.size() - first);
-    std::array<VecMask, kGroupVecs> known;
-    known.fill(~VecMask{});
+    // 1 where every input of the cell is finite, else 0. (A comparison is
+    // kept inside a select: GCC 12 does not vectorise a 64-byte mask held as
+    // a value.)
+    std::array<V, kVecs> finite;
+    finite.fill(V{} + 1.0);
     for (std::size_t i = 0; i < d; ++i) {
       const double* column = columns[i].data() + first;
       std::array<double, kGroupCells> tail;
@@ -231,23 +247,36 @@ bool cpuHasAvx2() noexcept {
         tail.fill(0.0);
         column = std::copy_n(column, cells, tail.data()) - cells;
       }
-      for (std::size_t k = 0; k < kGroupVecs; ++k) {
-        Vec x;
+      for (std::size_t k = 0; k < kVecs; ++k) {
+        V x;
         std::memcpy(&x, column + k * kLanes, sizeof x);
-        known[k] &= (x - x) == 0.0;  // x − x is NaN for ±∞ and NaN: predictRow()'s isfinite
+        // x − x is NaN for ±∞ and NaN: predictRow()'s isfinite.
+        finite[k] = (x - x) == 0.0 ? finite[k] : V{};
         z[i].v[k] = (x - m.mean[i]) / m.scale[i];
       }
     }
-    Lanes sum = {};
+    Lanes<V> sum = {};
     forEachBasisFunction(m.shape, z.data(),
                          [&sum, c](std::size_t t, const auto& v) { sum += c[t] * v; });
     for (std::size_t l = 0; l < cells; ++l) {
       out[first + l] =
-          known[l / kLanes][l % kLanes] != 0
+          finite[l / kLanes][l % kLanes] != 0.0
               ? clampedSlip(sum.v[l / kLanes][l % kLanes], m.clamp, m.slip_min, m.slip_max)
               : kNaN;
     }
   }
+}
+
+[[gnu::target("avx2")]] void predictGroupsAvx2(const GroupModel& m,
+                                               std::span<const std::span<const double>> columns,
+                                               std::span<double> out) noexcept {
+  predictGroupsOn<Vec4>(m, columns, out);
+}
+
+[[gnu::target("avx512f")]] void predictGroupsAvx512(
+    const GroupModel& m, std::span<const std::span<const double>> columns,
+    std::span<double> out) noexcept {
+  predictGroupsOn<Vec8>(m, columns, out);
 }
 #endif
 
@@ -659,7 +688,7 @@ void SlipModel::predictColumns(std::span<const std::span<const double>> columns,
     return;
   }
 #if FOOTHOLD_SLIP_GROUPS
-  if (!coefficients_.empty() && cpuHasAvx2()) {
+  if (!coefficients_.empty() && groupLanes() > 0) {
     const GroupModel m{{options_.basis, options_.degree, options_.interactions, d,
                         knot_values_.data(), knot_offsets_.data()},
                        coefficients_.data(),
@@ -668,7 +697,11 @@ void SlipModel::predictColumns(std::span<const std::span<const double>> columns,
                        options_.clamp,
                        slip_min_,
                        slip_max_};
-    predictGroups(m, columns, out);
+    if (groupLanes() == 8) {
+      predictGroupsAvx512(m, columns, out);
+    } else {
+      predictGroupsAvx2(m, columns, out);
+    }
     return;
   }
 #endif
