@@ -334,7 +334,6 @@ void setStride(DescriptorWorkspace& ws, std::ptrdiff_t stride) {
 #pragma GCC diagnostic ignored "-Wpsabi"
 #define FOOTHOLD_VEC_INLINE [[gnu::always_inline]] inline
 typedef double Vec __attribute__((vector_size(32)));
-typedef long long VecMask __attribute__((vector_size(32)));
 constexpr int kLanes = 4;
 constexpr int kVecs = 4;  // vectors per chunk
 constexpr int kChunk = kLanes * kVecs;
@@ -381,9 +380,6 @@ FOOTHOLD_VEC_INLINE Vec broadcast(double x) noexcept {
 }
 FOOTHOLD_VEC_INLINE Vec8 broadcast8(double x) noexcept {
   return broadcastAs<Vec8>(x);
-}
-FOOTHOLD_VEC_INLINE Vec vabs(Vec v) noexcept {
-  return magnitude<Vec, VecMask>(v);
 }
 FOOTHOLD_VEC_INLINE Vec8 vabs8(Vec8 v) noexcept {
   return magnitude<Vec8, VecMask8>(v);
