@@ -872,9 +872,13 @@ void computeDescriptorBlock(const HeightGrid& map, const CertaintyGrid* certaint
     RowContext row;
     row.zc = ws.padded_.data() + static_cast<std::size_t>(r + pad) * width + pad;
     row.chunks = chunks;
-    // A block of whole chunks is written in place; any other goes through
-    // the row buffer, as its chunks reach past the block's columns.
-    const bool in_place = padded_cols == cols;
+    // A row is written in place when its chunks, which may reach past the
+    // block's columns into the next rows' cells (overwritten when those rows
+    // are computed, in order), stay inside each descriptor's values; the
+    // last rows of a block of part chunks go through the row buffer.
+    const bool in_place = static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
+                              static_cast<std::size_t>(padded_cols) <=
+                          cells;
     row.out =
         in_place ? out.values.data() + static_cast<std::size_t>(r) * cols : ws.row_out_.data();
     row.cols = in_place ? cells : static_cast<std::size_t>(padded_cols);
