@@ -15,6 +15,22 @@
 #include "foothold/core/error.hpp"
 
 namespace foothold {
+namespace detail {
+// What the piece kernels read of an additive hinge model (see
+// SlipModel::tabulatePieces).
+struct SlipModelPieces {
+  std::size_t dims;
+  const std::size_t* offsets;  // input i's knots at [offsets[i], offsets[i + 1])
+  const double* knots;         // in input units
+  const double* intercepts;    // input i's pieces from offsets[i] + i
+  const double* slopes;
+  double intercept;
+  bool clamp;
+  double slip_min;
+  double slip_max;
+};
+}  // namespace detail
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -87,6 +103,8 @@ void checkInputNames(const std::vector<std::string>& names, const char* what) {
 typedef double Vec4 __attribute__((vector_size(32)));  // AVX2
 typedef double Vec8 __attribute__((vector_size(64)));  // AVX-512
 constexpr std::size_t kGroupCells = 16;
+// The piece kernels' group: 32 cells keep 20 vectors of eight in registers.
+constexpr std::size_t kPieceCells = 32;
 
 // The values of a group of cells, with the element-wise operations the basis
 // uses, on vectors of type V.
@@ -202,6 +220,28 @@ template <typename Z, typename Sink>
   }
 }
 
+// The sum of the pieces at x, the intercept first and then input by input.
+// Each knot below x adds its change of intercept and slope to the first
+// piece's. Selects rather than branches, so that the group kernels below
+// perform exactly these operations.
+[[gnu::always_inline]] inline double sumOfPieces(const detail::SlipModelPieces& m,
+                                                 const double* x) noexcept {
+  double sum = m.intercept;
+  for (std::size_t i = 0; i < m.dims; ++i) {
+    const std::size_t lo = m.offsets[i], hi = m.offsets[i + 1];
+    const double* a = m.intercepts + lo + i;
+    const double* b = m.slopes + lo + i;
+    double a_x = a[0], b_x = b[0];
+    for (std::size_t j = lo; j < hi; ++j) {
+      const bool above = x[i] > m.knots[j];
+      a_x = above ? a_x + a[j - lo + 1] : a_x;
+      b_x = above ? b_x + b[j - lo + 1] : b_x;
+    }
+    sum += a_x + b_x * x[i];
+  }
+  return sum;
+}
+
 #if FOOTHOLD_SLIP_GROUPS
 // What the group kernel reads of a model.
 struct GroupModel {
@@ -265,6 +305,88 @@ template <class V>
               : kNaN;
     }
   }
+}
+
+// sumOfPieces() for kGroupCells cells at a time, element-wise: each cell
+// sees exactly its operations in the same order.
+template <class V, std::size_t kCells>
+[[gnu::always_inline]] inline void predictPiecesOn(const detail::SlipModelPieces& m,
+                                                   std::span<const std::span<const double>> columns,
+                                                   std::span<double> out) noexcept {
+  constexpr std::size_t kLanes = Lanes<V>::kLanes, kVecs = kCells / kLanes;
+  // Built lane by lane once (V{} + x would turn −0 into +0).
+  V slip_min, slip_max, nan;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    slip_min[l] = m.slip_min;
+    slip_max[l] = m.slip_max;
+    nan[l] = kNaN;
+  }
+  for (std::size_t first = 0; first < out.size(); first += kCells) {
+    // The lanes past the last cell compute from zeros and are not written.
+    const std::size_t cells = std::min(kCells, out.size() - first);
+    V finite[kVecs], sum[kVecs];
+    for (std::size_t k = 0; k < kVecs; ++k) {
+      finite[k] = V{} + 1.0;
+      sum[k] = V{} + m.intercept;
+    }
+    for (std::size_t i = 0; i < m.dims; ++i) {
+      const double* column = columns[i].data() + first;
+      std::array<double, kCells> tail;
+      if (cells < kCells) {
+        tail.fill(0.0);
+        column = std::copy_n(column, cells, tail.data()) - cells;
+      }
+      const std::size_t lo = m.offsets[i], hi = m.offsets[i + 1];
+      const double* a = m.intercepts + lo + i;
+      const double* b = m.slopes + lo + i;
+      V x[kVecs], a_x[kVecs], b_x[kVecs];
+      for (std::size_t k = 0; k < kVecs; ++k) {
+        std::memcpy(&x[k], column + k * kLanes, sizeof x[k]);
+        // x − x is NaN for ±∞ and NaN: predictRow()'s isfinite. (Comparisons
+        // stay inside selects: GCC 12 does not vectorise a 64-byte mask
+        // held as a value.)
+        finite[k] = (x[k] - x[k]) == 0.0 ? finite[k] : V{};
+        // (Scalar operands, not vectors built from them: GCC 12 fills a
+        // 64-byte vector built from a double lane by lane.)
+        a_x[k] = V{} + a[0];
+        b_x[k] = V{} + b[0];
+      }
+      for (std::size_t j = lo; j < hi; ++j) {
+        const double knot = m.knots[j], a_step = a[j - lo + 1], b_step = b[j - lo + 1];
+        for (std::size_t k = 0; k < kVecs; ++k) {
+          a_x[k] = x[k] > knot ? a_x[k] + a_step : a_x[k];
+          b_x[k] = x[k] > knot ? b_x[k] + b_step : b_x[k];
+        }
+      }
+      for (std::size_t k = 0; k < kVecs; ++k)
+        sum[k] += a_x[k] + b_x[k] * x[k];
+    }
+    // clampedSlip() and the finite test on vectors.
+    V result[kVecs];
+    for (std::size_t k = 0; k < kVecs; ++k) {
+      V v = sum[k];
+      if (m.clamp) v = v < slip_min ? slip_min : (v > slip_max ? slip_max : v);
+      result[k] = finite[k] != 0.0 ? v : nan;
+    }
+    if (cells == kCells) {
+      std::memcpy(out.data() + first, result, sizeof result);
+    } else {
+      for (std::size_t l = 0; l < cells; ++l)
+        out[first + l] = result[l / kLanes][l % kLanes];
+    }
+  }
+}
+
+[[gnu::target("avx2")]] void predictPiecesAvx2(const detail::SlipModelPieces& m,
+                                               std::span<const std::span<const double>> columns,
+                                               std::span<double> out) noexcept {
+  predictPiecesOn<Vec4, kPieceCells>(m, columns, out);
+}
+
+[[gnu::target("avx512f")]] void predictPiecesAvx512(
+    const detail::SlipModelPieces& m, std::span<const std::span<const double>> columns,
+    std::span<double> out) noexcept {
+  predictPiecesOn<Vec8, kPieceCells>(m, columns, out);
 }
 
 [[gnu::target("avx2")]] void predictGroupsAvx2(const GroupModel& m,
@@ -638,8 +760,52 @@ std::vector<SlipModel> SlipModel::fitForLambdas(const SlipDataset& data,
                        ": the fitted coefficients are not finite");
     }
     m.coefficients_.assign(beta.data(), beta.data() + beta.size());
+    m.tabulatePieces();
   }
   return models;
+}
+
+detail::SlipModelPieces SlipModel::pieces() const noexcept {
+  return {names_.size(),
+          knot_offsets_.data(),
+          piece_knots_.data(),
+          piece_intercepts_.data(),
+          piece_slopes_.data(),
+          coefficients_[0] + 0.0,  // no −0 (see tabulatePieces)
+          options_.clamp,
+          slip_min_,
+          slip_max_};
+}
+
+void SlipModel::tabulatePieces() {
+  piece_knots_.clear();
+  piece_intercepts_.clear();
+  piece_slopes_.clear();
+  if (trees_ || options_.basis != SlipBasisKind::kHinge || options_.interactions ||
+      coefficients_.empty()) {
+    return;
+  }
+  // With z = (x − mean) / scale, input i adds c·z + Σ_k c_k·max(0, z − t_k)
+  // (basis order: its linear term, then one hinge per knot t_k). Below every
+  // knot that is b·x + a with b = c / scale, a = −b·mean; above knot t_k, x
+  // adds c_k·(z − t_k), a slope change of c_k / scale and an intercept change
+  // of −c_k·(mean / scale + t_k). The tables hold no −0, so that V{} + a in
+  // the group kernels is a exactly.
+  const auto noNegativeZero = [](double v) { return v + 0.0; };
+  const std::size_t d = names_.size();
+  for (std::size_t i = 0; i < d; ++i) {
+    const std::size_t lo = knot_offsets_[i], hi = knot_offsets_[i + 1];
+    const double* c = coefficients_.data() + 1 + i + lo;  // the linear term's
+    const double b = c[0] / scale_[i];
+    piece_slopes_.push_back(noNegativeZero(b));
+    piece_intercepts_.push_back(noNegativeZero(-b * mean_[i]));
+    for (std::size_t j = lo; j < hi; ++j) {
+      const double c_k = c[1 + j - lo];
+      piece_knots_.push_back(mean_[i] + scale_[i] * knot_values_[j]);
+      piece_slopes_.push_back(noNegativeZero(c_k / scale_[i]));
+      piece_intercepts_.push_back(noNegativeZero(-c_k * (mean_[i] / scale_[i] + knot_values_[j])));
+    }
+  }
 }
 
 double SlipModel::predictRow(const double* x) const noexcept {
@@ -650,6 +816,12 @@ double SlipModel::predictRow(const double* x) const noexcept {
       if (!std::isfinite(x[i])) return kNaN;
     }
     return clampedSlip(trees_->predict(x), options_.clamp, slip_min_, slip_max_);
+  }
+  if (!piece_slopes_.empty()) {
+    for (std::size_t i = 0; i < d; ++i) {
+      if (!std::isfinite(x[i])) return kNaN;
+    }
+    return clampedSlip(sumOfPieces(pieces(), x), options_.clamp, slip_min_, slip_max_);
   }
   std::array<double, kMaxSlipModelInputs> z;
   for (std::size_t i = 0; i < d; ++i) {
@@ -688,6 +860,14 @@ void SlipModel::predictColumns(std::span<const std::span<const double>> columns,
     return;
   }
 #if FOOTHOLD_SLIP_GROUPS
+  if (!piece_slopes_.empty() && groupLanes() > 0) {
+    if (groupLanes() == 8) {
+      predictPiecesAvx512(pieces(), columns, out);
+    } else {
+      predictPiecesAvx2(pieces(), columns, out);
+    }
+    return;
+  }
   if (!coefficients_.empty() && groupLanes() > 0) {
     const GroupModel m{{options_.basis, options_.degree, options_.interactions, d,
                         knot_values_.data(), knot_offsets_.data()},

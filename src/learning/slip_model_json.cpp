@@ -414,6 +414,7 @@ SlipModel SlipModel::fromJson(std::string_view text, const std::string& source) 
   model.options_.ridge_lambda = lambda.number();
   if (model.options_.ridge_lambda < 0.0) lambda.fail("must be >= 0");
   model.coefficients_ = root["coefficients"].numbers(model.trees_ ? 0 : model.expectedBasisSize());
+  model.tabulatePieces();
 
   const Node training = root["training"];
   model.provenance_.command = training["command"].text();

@@ -320,6 +320,57 @@ TEST(SlipModel, PredictColumnsOfTheShippedModelIsBitIdenticalToPredict) {
   }
 }
 
+// An additive hinge model is evaluated as a sum of tabulated pieces a + b·x;
+// that is the documented basis, 1, z_i and max(0, z_i − t_ik) with
+// z_i = (x_i − mean_i) / scale_i, times the coefficients: compared here with
+// that sum written out, for a fitted model and the shipped one, over values
+// spread across and beyond every knot, at the knots and at the means.
+TEST(SlipModel, AnAdditiveHingeModelPredictsItsBasisTimesItsCoefficients) {
+  const std::vector<std::pair<double, double>> box3 = {{-1.0, 2.0}, {0.0, 3.0}, {5.0, 6.0}};
+  const auto truth = [](std::span<const double> x) {
+    return 0.1 + 0.05 * x[0] + std::max(0.0, x[2] - 5.5) - 0.2 * std::max(0.0, 1.0 - x[1]);
+  };
+  const SlipDataset data = makeDataset(1500, {"a", "b", "c"}, box3, truth, 0.01);
+  const SlipModel fitted = SlipModel::fit(data, hinge(6, 0.001));
+  const SlipModel shipped =
+      loadSlipModel(std::filesystem::path(FOOTHOLD_SOURCE_DIR) / "models" / "learned.json");
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 2.0);
+  for (const SlipModel* m : {&fitted, &shipped}) {
+    const std::size_t d = m->inputNames().size();
+    const std::span<const double> c = m->coefficients();
+    std::vector<double> x(d);
+    for (int trial = 0; trial < 2000; ++trial) {
+      for (std::size_t i = 0; i < d; ++i) {
+        const std::span<const double> knots = m->knots(i);
+        const double u = unit(rng);
+        const double z = u < 0.1 && !knots.empty()
+                             ? knots[static_cast<std::size_t>(unit(rng) * knots.size())]
+                             : (u < 0.15 ? 0.0 : normal(rng));
+        x[i] = m->inputMeans()[i] + z * m->inputScales()[i];
+      }
+      double sum = c[0], magnitude = std::abs(c[0]);
+      std::size_t t = 1;
+      for (std::size_t i = 0; i < d; ++i) {
+        const double z = (x[i] - m->inputMeans()[i]) / m->inputScales()[i];
+        sum += c[t] * z;
+        magnitude += std::abs(c[t++] * z);
+        for (const double knot : m->knots(i)) {
+          const double term = c[t++] * std::max(0.0, z - knot);
+          sum += term;
+          magnitude += std::abs(term);
+        }
+      }
+      ASSERT_EQ(t, c.size());
+      const double expected =
+          m->options().clamp ? std::clamp(sum, m->trainingSlipMin(), m->trainingSlipMax()) : sum;
+      // Both sums round differently: a few ulps of the terms' magnitude.
+      ASSERT_NEAR(m->predict(x), expected, 1e-14 * (1.0 + magnitude)) << "trial " << trial;
+    }
+  }
+}
+
 TEST(SlipModel, AConstantInputDoesNotBreakTheFit) {
   const std::vector<std::pair<double, double>> box = {{-1.0, 2.0}, {5.0, 5.0}};
   const auto truth = [](std::span<const double> x) { return 0.3 + 0.1 * x[0] * x[0]; };

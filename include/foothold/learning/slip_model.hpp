@@ -42,6 +42,10 @@
 
 namespace foothold {
 
+namespace detail {
+struct SlipModelPieces;  // the piece tables as the prediction kernels read them
+}  // namespace detail
+
 /// The "kind" of a slip model file.
 inline constexpr std::string_view kSlipModelKind = "foothold.slip_model";
 /// JSON format version: fromJson() reads versions 1..this; toJson() writes 1
@@ -236,6 +240,12 @@ class SlipModel {
   [[nodiscard]] std::size_t expectedBasisSize() const noexcept;
   // predict() of dims() values known to be there.
   [[nodiscard]] double predictRow(const double* x) const noexcept;
+  // Fills the piece tables of an additive hinge model (hinge basis without
+  // interactions) from its coefficients, means, scales and knots; clears them
+  // for any other model.
+  void tabulatePieces();
+  // The tables, for a model that has them.
+  [[nodiscard]] detail::SlipModelPieces pieces() const noexcept;
   // predictColumns() of boosted trees (sizes checked).
   void predictTreeColumns(std::span<const std::span<const double>> columns,
                           std::span<double> out) const noexcept;
@@ -247,6 +257,14 @@ class SlipModel {
   std::vector<double> knot_values_;        // kHinge: every input's knots, concatenated
   std::vector<std::size_t> knot_offsets_;  // kHinge: input i's knots at [i], [i + 1])
   std::vector<double> coefficients_;
+  // An additive hinge model is a sum over its inputs of piecewise-linear
+  // functions of the raw input x: a + b·x on the piece x lies on. Input i's
+  // knots (in input units) are piece_knots_[knot_offsets_[i] .. [i + 1]); its
+  // pieces' intercepts and slopes start at knot_offsets_[i] + i. Empty for any
+  // other model.
+  std::vector<double> piece_knots_;
+  std::vector<double> piece_intercepts_;
+  std::vector<double> piece_slopes_;
   std::shared_ptr<const TreeEnsemble> trees_;  // kBoostedTrees; shared by copies
   double slip_min_ = 0.0;
   double slip_max_ = 0.0;
