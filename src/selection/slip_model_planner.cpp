@@ -1,6 +1,8 @@
 #include "foothold/selection/slip_model_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -57,9 +59,15 @@ FootholdChoice SlipModelPlanner::choose(const FootholdQuery& query, SelectionWor
   double* q = workspace.q.data();
   model_->predictColumns(columns_, std::span<double>(q, n));
 
+  const detail::CertaintyTest certainty(query, params_.certainty);
+  if (!certainty.active()) {
+    // Every cell is inside a slip model's bounds.
+    std::uint8_t* in_bounds = workspace.scratch.data();
+    std::fill_n(in_bounds, n, std::uint8_t{1});
+    return detail::chooseByLabels(query, workspace, params_.k, params_.q_max, in_bounds);
+  }
   // The tests in the documented order, cell by cell; Q stays for every cell
   // whose inputs are known, even when a later test excludes it.
-  const detail::CertaintyTest certainty(query, params_.certainty);
   ExclusionReason* reason = workspace.exclusion.data();
   for (std::size_t i = 0; i < n; ++i) {
     q[i] += params_.k * f.k4[i];

@@ -43,27 +43,10 @@ FootholdChoice SurfacePlanner::choose(const FootholdQuery& query, SelectionWorks
   double* q = workspace.q.data();
   std::uint8_t* in_bounds = workspace.scratch.data();
   surface_->evaluateColumns(columns, n, q, in_bounds);
-  ExclusionReason* reason = workspace.exclusion.data();
-  const bool reachability = detail::hasReachability(query);
-
   if (!certainty.active()) {
-    // The common case, without per-cell calls: one branch-free pass labels
-    // every cell and finds the least Q, a second the tie-break (see
-    // detail::labelCells).
-    const detail::LabelCounts counts = detail::labelCells({.p = q,
-                                                           .k4 = f.k4.data(),
-                                                           .z = f.z.data(),
-                                                           .in_bounds = in_bounds,
-                                                           .k = params_.k,
-                                                           .q_max = params_.q_max},
-                                                          n, q, reason);
-    if (!reachability) {
-      return detail::makeChoice(query, workspace, detail::argminScore(workspace, counts),
-                                counts.acceptable);
-    }
-    detail::applyReachability(query, workspace);
-    return detail::makeChoice(query, workspace, detail::argminScore(workspace));
+    return detail::chooseByLabels(query, workspace, params_.k, params_.q_max, in_bounds);
   }
+  ExclusionReason* reason = workspace.exclusion.data();
 
   // With certainty grids: the tests in the documented order, cell by cell.
   // Q stays for every cell whose coefficients are known, even when a later

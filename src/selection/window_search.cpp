@@ -113,6 +113,22 @@ LabelCounts labelCells(const LabelInputs& in, std::size_t count, double* q,
                                                        : std::numeric_limits<double>::infinity()};
 }
 
+FootholdChoice chooseByLabels(const FootholdQuery& query, SelectionWorkspace& workspace, double k,
+                              double q_max, const std::uint8_t* in_bounds) {
+  // One branch-free pass labels every cell and finds the least Q, a second
+  // the tie-break (see labelCells).
+  double* q = workspace.q.data();
+  const FeatureWindow& f = workspace.features;
+  const LabelCounts counts = labelCells(
+      {.p = q, .k4 = f.k4.data(), .z = f.z.data(), .in_bounds = in_bounds, .k = k, .q_max = q_max},
+      workspace.q.size(), q, workspace.exclusion.data());
+  if (!hasReachability(query)) {
+    return makeChoice(query, workspace, argminScore(workspace, counts), counts.acceptable);
+  }
+  applyReachability(query, workspace);
+  return makeChoice(query, workspace, argminScore(workspace));
+}
+
 void applyCertainty(const FootholdQuery& query, const CertaintyParams& params,
                     SelectionWorkspace& workspace) noexcept {
   const CertaintyTest test(query, params);

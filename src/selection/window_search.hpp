@@ -126,4 +126,11 @@ void applyReachability(const FootholdQuery& query, SelectionWorkspace& workspace
 [[nodiscard]] int argminScore(const SelectionWorkspace& workspace,
                               const LabelCounts& counts) noexcept;
 
+/// The end of a search without certainty grids, once workspace.q holds P:
+/// labelCells() over the window (`in_bounds` as there), the reachability
+/// test and the choice.
+[[nodiscard]] FootholdChoice chooseByLabels(const FootholdQuery& query,
+                                            SelectionWorkspace& workspace, double k, double q_max,
+                                            const std::uint8_t* in_bounds);
+
 }  // namespace foothold::detail
