@@ -341,13 +341,18 @@ void windowDistances(const GridGeometry& g, const Eigen::Vector2d& nominal_xy,
   for (int r = 0; r < size; ++r) {
     const int row = window.first.row + r;
     double* k4 = window.k4.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(size);
-    const bool row_on_map = row >= 0 && row < g.rows;
     const double dy = (g.origin.y() + row * res) - nominal_xy.y();
+    // Every cell first, in a loop without a test the compiler vectorises;
+    // then NaN for the cells off the map.
     for (int c = 0; c < size; ++c) {
-      const int col = window.first.col + c;
-      const double dx = (ox + col * res) - x0;
-      k4[c] = row_on_map && col >= 0 && col < g.cols ? dx * dx + dy * dy : kNaN;
+      const double dx = (ox + (window.first.col + c) * res) - x0;
+      k4[c] = dx * dx + dy * dy;
     }
+    const bool row_on_map = row >= 0 && row < g.rows;
+    const int on_begin = row_on_map ? std::clamp(-window.first.col, 0, size) : size;
+    const int on_end = row_on_map ? std::clamp(g.cols - window.first.col, on_begin, size) : size;
+    std::fill(k4, k4 + on_begin, kNaN);
+    std::fill(k4 + on_end, k4 + size, kNaN);
   }
   sqrtInPlace(window.k4.data(), window.k4.size());
 }

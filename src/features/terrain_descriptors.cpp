@@ -886,17 +886,18 @@ void computeDescriptorBlock(const HeightGrid& map, const CertaintyGrid* certaint
     discsAndEdgeRow(row, ws);
     planeRow(row, ws, second_moment);
 
-    // Certainty; and every descriptor NaN for cells off the map.
+    // Certainty; and every descriptor NaN for cells off the map, the block's
+    // columns [on_begin, on_end) of a row on it.
     const int i = first.row + r;
+    const bool row_on_map = i >= 0 && i < g.rows;
+    const int on_begin = row_on_map ? std::clamp(-first.col, 0, cols) : cols;
+    const int on_end = row_on_map ? std::clamp(g.cols - first.col, on_begin, cols) : cols;
     double* cert = row.out + idx(Descriptor::kCertainty) * row.cols;
-    for (int c = 0; c < cols; ++c) {
-      const int j = first.col + c;
-      if (g.contains({i, j})) {
-        cert[c] = certaintyAt(certainty, i, j);
-      } else {
-        for (std::size_t d = 0; d < kCount; ++d)
-          row.out[d * row.cols + c] = kNaN;
-      }
+    for (int c = on_begin; c < on_end; ++c)
+      cert[c] = certaintyAt(certainty, i, first.col + c);
+    for (std::size_t d = 0; d < kCount; ++d) {
+      std::fill(row.out + d * row.cols, row.out + d * row.cols + on_begin, kNaN);
+      std::fill(row.out + d * row.cols + on_end, row.out + d * row.cols + cols, kNaN);
     }
     if (in_place) continue;
     for (std::size_t d = 0; d < kCount; ++d) {
