@@ -636,9 +636,10 @@ FOOTHOLD_VEC_INLINE void extendExtremes(const double* zc, const std::ptrdiff_t* 
 FOOTHOLD_VEC_INLINE void markEdges(const Vec8* c, const Vec8* mn, const Vec8* mx, Vec8 t, Vec8 d,
                                    Vec8 none, Vec8* dist) noexcept {
   for (int v = 0; v < kVecs8; ++v) {
-    const Vec8 by_rise = (mx[v] - c[v]) > t ? d : none;
-    const Vec8 by_drop = (c[v] - mn[v]) > t ? d : none;
-    const Vec8 candidate = by_drop < by_rise ? by_drop : by_rise;
+    // The rise or the drop exceeds t exactly when the larger does.
+    const Vec8 rise = mx[v] - c[v], drop = c[v] - mn[v];
+    const Vec8 larger = rise > drop ? rise : drop;
+    const Vec8 candidate = larger > t ? d : none;
     dist[v] = candidate < dist[v] ? candidate : dist[v];
   }
 }
