@@ -223,7 +223,9 @@ template <typename Z, typename Sink>
 // The sum of the pieces at x, the intercept first and then input by input.
 // Each knot below x adds its change of intercept and slope to the first
 // piece's. Selects rather than branches, so that the group kernels below
-// perform exactly these operations.
+// perform exactly these operations. An input that is not finite makes the
+// sum not finite: NaN gives a + b·NaN, ±∞ gives a + b·(±∞), which is ±∞, or
+// NaN when b = 0; and a sum with one such term stays ±∞ or NaN.
 [[gnu::always_inline]] inline double sumOfPieces(const detail::SlipModelPieces& m,
                                                  const double* x) noexcept {
   double sum = m.intercept;
@@ -299,10 +301,10 @@ template <class V>
     forEachBasisFunction(m.shape, z.data(),
                          [&sum, c](std::size_t t, const auto& v) { sum += c[t] * v; });
     for (std::size_t l = 0; l < cells; ++l) {
-      out[first + l] =
-          finite[l / kLanes][l % kLanes] != 0.0
-              ? clampedSlip(sum.v[l / kLanes][l % kLanes], m.clamp, m.slip_min, m.slip_max)
-              : kNaN;
+      const double s = sum.v[l / kLanes][l % kLanes];
+      out[first + l] = finite[l / kLanes][l % kLanes] != 0.0 && std::isfinite(s)
+                           ? clampedSlip(s, m.clamp, m.slip_min, m.slip_max)
+                           : kNaN;
     }
   }
 }
@@ -324,11 +326,9 @@ template <class V, std::size_t kCells>
   for (std::size_t first = 0; first < out.size(); first += kCells) {
     // The lanes past the last cell compute from zeros and are not written.
     const std::size_t cells = std::min(kCells, out.size() - first);
-    V finite[kVecs], sum[kVecs];
-    for (std::size_t k = 0; k < kVecs; ++k) {
-      finite[k] = V{} + 1.0;
+    V sum[kVecs];
+    for (std::size_t k = 0; k < kVecs; ++k)
       sum[k] = V{} + m.intercept;
-    }
     for (std::size_t i = 0; i < m.dims; ++i) {
       const double* column = columns[i].data() + first;
       std::array<double, kCells> tail;
@@ -342,10 +342,6 @@ template <class V, std::size_t kCells>
       V x[kVecs], a_x[kVecs], b_x[kVecs];
       for (std::size_t k = 0; k < kVecs; ++k) {
         std::memcpy(&x[k], column + k * kLanes, sizeof x[k]);
-        // x − x is NaN for ±∞ and NaN: predictRow()'s isfinite. (Comparisons
-        // stay inside selects: GCC 12 does not vectorise a 64-byte mask
-        // held as a value.)
-        finite[k] = (x[k] - x[k]) == 0.0 ? finite[k] : V{};
         // (Scalar operands, not vectors built from them: GCC 12 fills a
         // 64-byte vector built from a double lane by lane.)
         a_x[k] = V{} + a[0];
@@ -361,12 +357,16 @@ template <class V, std::size_t kCells>
       for (std::size_t k = 0; k < kVecs; ++k)
         sum[k] += a_x[k] + b_x[k] * x[k];
     }
-    // clampedSlip() and the finite test on vectors.
+    // The finite test and clampedSlip() on vectors. A cell with an input
+    // that is not finite has a sum that is not finite (see sumOfPieces), so
+    // the sum alone is tested: s − s is NaN for ±∞ and NaN. (Comparisons
+    // stay inside selects: GCC 12 does not vectorise a 64-byte mask held as
+    // a value.)
     V result[kVecs];
     for (std::size_t k = 0; k < kVecs; ++k) {
       V v = sum[k];
       if (m.clamp) v = v < slip_min ? slip_min : (v > slip_max ? slip_max : v);
-      result[k] = finite[k] != 0.0 ? v : nan;
+      result[k] = (sum[k] - sum[k]) == 0.0 ? v : nan;
     }
     if (cells == kCells) {
       std::memcpy(out.data() + first, result, sizeof result);
@@ -818,10 +818,10 @@ double SlipModel::predictRow(const double* x) const noexcept {
     return clampedSlip(trees_->predict(x), options_.clamp, slip_min_, slip_max_);
   }
   if (!piece_slopes_.empty()) {
-    for (std::size_t i = 0; i < d; ++i) {
-      if (!std::isfinite(x[i])) return kNaN;
-    }
-    return clampedSlip(sumOfPieces(pieces(), x), options_.clamp, slip_min_, slip_max_);
+    // NaN for an input that is not finite (the sum is not finite then) and
+    // for a sum that overflows.
+    const double sum = sumOfPieces(pieces(), x);
+    return std::isfinite(sum) ? clampedSlip(sum, options_.clamp, slip_min_, slip_max_) : kNaN;
   }
   std::array<double, kMaxSlipModelInputs> z;
   for (std::size_t i = 0; i < d; ++i) {
@@ -833,7 +833,7 @@ double SlipModel::predictRow(const double* x) const noexcept {
   const double* c = coefficients_.data();
   double sum = 0.0;
   forEachBasisFunction(shape, z.data(), [&sum, c](std::size_t t, double v) { sum += c[t] * v; });
-  return clampedSlip(sum, options_.clamp, slip_min_, slip_max_);
+  return std::isfinite(sum) ? clampedSlip(sum, options_.clamp, slip_min_, slip_max_) : kNaN;
 }
 
 double SlipModel::predict(std::span<const double> x) const noexcept {

@@ -213,6 +213,29 @@ TEST(SlipModel, NonFiniteInputPredictsNaN) {
   EXPECT_TRUE(std::isfinite(m.predict(std::vector<double>{0.5, 1.0})));
 }
 
+// Finite inputs so large that the prediction overflows give NaN, not the
+// clamp's bound: the model cannot say anything there. The same from
+// predictColumns.
+TEST(SlipModel, APredictionThatOverflowsIsNaN) {
+  const std::vector<std::pair<double, double>> box = {{0.0, 1.0}};
+  const SlipDataset data = makeDataset(
+      500, {"x"}, box, [](std::span<const double> x) { return 5.0 * x[0]; }, 0.01);
+  for (const SlipModelOptions& o :
+       {hinge(4, 0.001, false, true), polynomial(1, 0.001, true), polynomial(2, 0.001, false)}) {
+    const SlipModel m = SlipModel::fit(data, o);
+    EXPECT_TRUE(std::isfinite(m.predict(std::vector<double>{0.5}))) << describe(o);
+    for (const double huge : {1e308, -1e308}) {
+      EXPECT_TRUE(std::isnan(m.predict(std::vector<double>{huge}))) << describe(o) << " " << huge;
+      const std::vector<double> column(37, huge);
+      const std::vector<std::span<const double>> spans{column};
+      std::vector<double> out(column.size());
+      m.predictColumns(spans, out);
+      for (const double v : out)
+        EXPECT_TRUE(std::isnan(v)) << describe(o) << " " << huge;
+    }
+  }
+}
+
 TEST(SlipModel, PredictionsAreClampedToTheTrainingSlip) {
   const SlipDataset data = makeDataset(300, {"a", "b"}, kBox2, quadratic, 0.01);
   const auto [lo, hi] = std::minmax_element(data.slip.begin(), data.slip.end());

@@ -199,7 +199,8 @@ class SlipModel {
   /// kHinge: the knots of input i in standardised units, increasing (empty for kPolynomial).
   [[nodiscard]] std::span<const double> knots(std::size_t input) const noexcept;
 
-  /// Predicted slip at x (inputNames() order). NaN when any x is not finite or
+  /// Predicted slip at x (inputNames() order). NaN when any x is not finite,
+  /// when the prediction overflows (inputs near the largest double) or
   /// x.size() != inputNames().size(); clamped per options().clamp. Allocates nothing.
   [[nodiscard]] double predict(std::span<const double> x) const noexcept;
   /// Many cells at once: columns[i] holds input i of every cell, each of the
