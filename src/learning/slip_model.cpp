@@ -314,7 +314,8 @@ template <class V>
 template <class V, std::size_t kCells>
 [[gnu::always_inline]] inline void predictPiecesOn(const detail::SlipModelPieces& m,
                                                    std::span<const std::span<const double>> columns,
-                                                   std::span<double> out) noexcept {
+                                                   std::span<double> out, std::size_t begin,
+                                                   std::size_t end) noexcept {
   constexpr std::size_t kLanes = Lanes<V>::kLanes, kVecs = kCells / kLanes;
   // Built lane by lane once (V{} + x would turn −0 into +0).
   V slip_min, slip_max, nan;
@@ -323,9 +324,9 @@ template <class V, std::size_t kCells>
     slip_max[l] = m.slip_max;
     nan[l] = kNaN;
   }
-  for (std::size_t first = 0; first < out.size(); first += kCells) {
+  for (std::size_t first = begin; first < end; first += kCells) {
     // The lanes past the last cell compute from zeros and are not written.
-    const std::size_t cells = std::min(kCells, out.size() - first);
+    const std::size_t cells = std::min(kCells, end - first);
     V sum[kVecs];
     for (std::size_t k = 0; k < kVecs; ++k)
       sum[k] = V{} + m.intercept;
@@ -380,13 +381,18 @@ template <class V, std::size_t kCells>
 [[gnu::target("avx2")]] void predictPiecesAvx2(const detail::SlipModelPieces& m,
                                                std::span<const std::span<const double>> columns,
                                                std::span<double> out) noexcept {
-  predictPiecesOn<Vec4, kPieceCells>(m, columns, out);
+  // Whole groups, then the rest a vector at a time.
+  const std::size_t whole = out.size() / kPieceCells * kPieceCells;
+  predictPiecesOn<Vec4, kPieceCells>(m, columns, out, 0, whole);
+  predictPiecesOn<Vec4, 4>(m, columns, out, whole, out.size());
 }
 
 [[gnu::target("avx512f")]] void predictPiecesAvx512(
     const detail::SlipModelPieces& m, std::span<const std::span<const double>> columns,
     std::span<double> out) noexcept {
-  predictPiecesOn<Vec8, kPieceCells>(m, columns, out);
+  const std::size_t whole = out.size() / kPieceCells * kPieceCells;
+  predictPiecesOn<Vec8, kPieceCells>(m, columns, out, 0, whole);
+  predictPiecesOn<Vec8, 8>(m, columns, out, whole, out.size());
 }
 
 [[gnu::target("avx2")]] void predictGroupsAvx2(const GroupModel& m,
