@@ -896,7 +896,7 @@ void computeDescriptorBlock(const HeightGrid& map, const CertaintyGrid* certaint
     double* cert = row.out + idx(Descriptor::kCertainty) * row.cols;
     for (int c = on_begin; c < on_end; ++c)
       cert[c] = certaintyAt(certainty, i, first.col + c);
-    for (std::size_t d = 0; d < kCount; ++d) {
+    for (std::size_t d = 0; d < kCount && (on_begin > 0 || on_end < cols); ++d) {
       std::fill(row.out + d * row.cols, row.out + d * row.cols + on_begin, kNaN);
       std::fill(row.out + d * row.cols + on_end, row.out + d * row.cols + cols, kNaN);
     }
