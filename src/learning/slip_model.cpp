@@ -87,23 +87,22 @@ void checkInputNames(const std::vector<std::string>& names, const char* what) {
   }
 }
 
-// predictColumns() predicts kGroupCells cells at a time where the compiler
-// can target AVX2 or AVX-512 (GCC on x86-64; the CPU is asked at run time,
-// and the widest vectors it runs are used): z holds one value per cell of
-// the group and the basis below is walked once per group with element-wise
-// operations, so that each cell sees exactly the operations of predictRow()
-// in the same order (the module is built with -ffp-contract=off), on vectors
-// of four doubles as of eight, while the CPU keeps several independent sums
-// in flight. Elsewhere it predicts cell by cell. The vectors never cross a
-// call that is not inlined into the AVX2 or AVX-512 function, so the ABI
-// note GCC gives for them does not apply.
+// predictColumns() of a model that walks its basis (for the pieces of an
+// additive hinge model, see predictPiecesOn) predicts kGroupCells cells at a time where the
+// compiler can target AVX2 or AVX-512 (GCC on x86-64; the CPU is asked at run time, and the widest
+// vectors it runs are used): z holds one value per cell of the group and the basis below is walked
+// once per group with element-wise operations, so that each cell sees exactly the operations of
+// predictRow() in the same order (the module is built with -ffp-contract=off), on vectors of four
+// doubles as of eight, while the CPU keeps several independent sums in flight. Elsewhere it
+// predicts cell by cell. The vectors never cross a call that is not inlined into the AVX2 or
+// AVX-512 function, so the ABI note GCC gives for them does not apply.
 #if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(__clang__)
 #define FOOTHOLD_SLIP_GROUPS 1
 #pragma GCC diagnostic ignored "-Wpsabi"
 typedef double Vec4 __attribute__((vector_size(32)));  // AVX2
 typedef double Vec8 __attribute__((vector_size(64)));  // AVX-512
 constexpr std::size_t kGroupCells = 16;
-// The piece kernels' group: 32 cells keep 20 vectors of eight in registers.
+// The piece kernels' group: 32 cells keep 16 vectors of eight in registers.
 constexpr std::size_t kPieceCells = 32;
 
 // The values of a group of cells, with the element-wise operations the basis
@@ -309,7 +308,7 @@ template <class V>
   }
 }
 
-// sumOfPieces() for kGroupCells cells at a time, element-wise: each cell
+// sumOfPieces() for kCells cells at a time, element-wise: each cell
 // sees exactly its operations in the same order.
 template <class V, std::size_t kCells>
 [[gnu::always_inline]] inline void predictPiecesOn(const detail::SlipModelPieces& m,
