@@ -340,6 +340,10 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
     } catch (const InputError& e) {
       throw InputError(std::string("train: k candidates: ") + e.what());
     }
+    if (const RepeatedItem r = firstRepeat(o.k_candidates); r.again < o.k_candidates.size()) {
+      throw InputError("train: k candidate " + formatNumber(o.k_candidates[r.again]) +
+                       " given twice");
+    }
   }
   o.validation.validate();
   if (o.families.empty()) throw InputError("train: no terrain family");

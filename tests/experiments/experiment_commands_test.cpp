@@ -78,7 +78,7 @@ TEST_F(ExperimentCommands, TrainWritesAValidatedModelThatWalks) {
   const fs::path model = dir_ / "model.json";
   const std::string args = "train --out " + model.string() +
                            " --sources families --family-trials 4 --basis hinge --knots 2 "
-                           "--lambda 0.1 --folds 2 --k-walks 1 --jobs 2";
+                           "--lambda 0.1 --folds 2 --k-walks 1 --k-candidates 2,0.5 --jobs 2";
   const auto r = runCli(args);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("held-out r2"), std::string::npos) << r.output;
@@ -92,10 +92,12 @@ TEST_F(ExperimentCommands, TrainWritesAValidatedModelThatWalks) {
   EXPECT_NE(doc["training"]["command"].get<std::string>().find("--family-trials 4"),
             std::string::npos);
   EXPECT_EQ(doc["training"]["data_digest"].get<std::string>().rfind("fnv1a64:", 0), 0U);
-  // k chosen by one walk per family and candidate.
+  // k chosen by one walk per family and candidate, among the candidates given.
   ASSERT_TRUE(doc["selection"].is_object()) << doc.dump();
   EXPECT_EQ(doc["selection"]["walks"], 10);
-  EXPECT_EQ(doc["selection"]["candidates"].size(), 5U);
+  EXPECT_EQ(doc["selection"]["candidates"], nlohmann::json::parse("[2.0, 0.5]"));
+  EXPECT_NE(doc["training"]["command"].get<std::string>().find("--k-candidates 2,0.5"),
+            std::string::npos);
   EXPECT_NE(r.output.find("train: k = "), std::string::npos) << r.output;
 
   const std::string first = readFile(model);

@@ -10,9 +10,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/experiments/model_training.hpp"
 #include "foothold/terrain/terrain_family.hpp"
@@ -30,6 +32,7 @@ struct TrainOptions {
   std::string families;
   int policy_rounds = 0;
   int k_walks = 5;
+  std::string k_candidates;  ///< empty: the library's default
   bool walk_penalties = true;
   std::string sources = "families";
   std::string basis;
@@ -45,6 +48,13 @@ struct TrainOptions {
   std::uint64_t cv_seed = 1;
 };
 
+std::string formatKCandidates(const std::vector<double>& ks) {
+  std::string text;
+  for (const double k : ks)
+    text += (text.empty() ? "" : ",") + formatNumber(k);
+  return text;
+}
+
 std::string commandLine(const TrainOptions& o) {
   std::string line = fmt::format(
       "foothold train --out {} --seed {} --sources {} --folds {} "
@@ -55,6 +65,7 @@ std::string commandLine(const TrainOptions& o) {
   if (!o.families.empty()) line += " --families " + o.families;
   if (o.policy_rounds > 0) line += fmt::format(" --policy-rounds {}", o.policy_rounds);
   if (o.k_walks != 5) line += fmt::format(" --k-walks {}", o.k_walks);
+  if (!o.k_candidates.empty()) line += " --k-candidates " + o.k_candidates;
   if (o.basis.empty() && !o.walk_penalties) line += " --no-walk-penalties";
   if (o.basis.empty() && o.learners != "ridge") line += " --learners " + o.learners;
   if (o.basis == "boosted-trees") {
@@ -82,6 +93,15 @@ void runTrain(const TrainOptions& o) {
   }
   options.policy_rounds = o.policy_rounds;
   options.k_walks = o.k_walks;
+  if (!o.k_candidates.empty()) {
+    if (o.k_walks == 0) {
+      throw InputError("--k-candidates is for the walks that choose k, and --k-walks 0 walks none");
+    }
+    const std::vector<std::string> items = splitList(o.k_candidates, "--k-candidates");
+    options.k_candidates.clear();
+    for (const std::string& item : items)
+      options.k_candidates.push_back(parseNumberList(item, 1, "--k-candidates").front());
+  }
   options.walk_penalties = o.walk_penalties;
   options.sources.clear();
   for (const std::string& name : splitList(o.sources, "--sources"))
@@ -157,10 +177,14 @@ void addTrainCommand(CLI::App& app) {
                   "everything (default 0).")
       ->check(CLI::Range(0, kMaxPolicyRounds));
   sub->add_option("--k-walks", options->k_walks,
-                  "Walks per terrain family and candidate k (1, 2, 4, 8, 16) that choose the "
-                  "weight k of K4 the model is used with, and its ridge penalty (default 5; 0: "
-                  "no walks, the r2 choice with the selector's default k = 8).")
+                  "Walks per terrain family and candidate k that choose the weight k of K4 "
+                  "the model is used with, and its ridge penalty (default 5; 0: no walks, the "
+                  "r2 choice with the selector's default k = 8).")
       ->check(CLI::Range(0, 1000));
+  sub->add_option("--k-candidates", options->k_candidates,
+                  "Comma-separated weights k of K4 the walks compare, each in 0..1e6, none "
+                  "twice (default " +
+                      formatKCandidates(ModelTrainingOptions{}.k_candidates) + ").");
   CLI::Option* walk_penalties = sub->add_flag(
       "!--no-walk-penalties", options->walk_penalties,
       "Without --basis: choose k by walking the cross-validated basis with its own ridge "
