@@ -127,6 +127,28 @@ void learnFromFiles(const ModelTrainingOptions& o, const std::vector<std::filesy
   result.learning_time += secondsSince(t1);
 }
 
+// What a selector can give a model for every cell (SlipModelPlanner): the
+// terrain descriptors and K1..K4. Checked before any collection, so that a
+// misspelt name fails at once, not after minutes of walking.
+void validateModelInputs(const std::vector<std::string>& inputs) {
+  if (inputs.empty()) throw InputError("train: no model input");
+  for (const std::string& name : inputs) {
+    const auto& descriptors = descriptorNames();
+    if (isCoefficientName(name) ||
+        std::find(descriptors.begin(), descriptors.end(), name) != descriptors.end()) {
+      continue;
+    }
+    std::string valid = "K1, K2, K3, K4";
+    for (std::string_view d : descriptors)
+      valid += ", " + std::string(d);
+    throw InputError("train: model input '" + name +
+                     "' is neither a terrain descriptor nor K1..K4 (" + valid + ")");
+  }
+  if (const RepeatedItem r = firstRepeat(inputs); r.again < inputs.size()) {
+    throw InputError("train: model input '" + inputs[r.again] + "' given twice");
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> defaultModelInputs() {
@@ -346,6 +368,7 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
     }
   }
   o.validation.validate();
+  validateModelInputs(o.inputs);
   if (o.families.empty()) throw InputError("train: no terrain family");
   if (const RepeatedItem r = firstRepeat(o.families); r.again < o.families.size()) {
     throw InputError("train: terrain family " + std::string(toString(o.families[r.again])) +

@@ -65,6 +65,8 @@ TEST_F(ExitCodeContract, EveryBadValueIsExitTwoWithTheToolsErrorLine) {
       {"train --k-candidates 1,,2 --out OUT.json", "--k-candidates"},
       {"train --k-candidates 1,two --out OUT.json", "--k-candidates"},
       {"train --k-walks 0 --k-candidates 1,2 --out OUT.json", "--k-walks 0"},
+      {"train --inputs K3,heigth --out OUT.json", "heigth"},
+      {"train --inputs K3,,K4 --out OUT.json", "--inputs"},
       {"train --no-walk-penalties --basis hinge --out OUT.json", "--no-walk-penalties"},
       {"train --families pits,nowhere --out OUT.json", "nowhere"},
       {"train --families pits,,stairs --out OUT.json", "--families"},

@@ -78,7 +78,8 @@ TEST_F(ExperimentCommands, TrainWritesAValidatedModelThatWalks) {
   const fs::path model = dir_ / "model.json";
   const std::string args = "train --out " + model.string() +
                            " --sources families --family-trials 4 --basis hinge --knots 2 "
-                           "--lambda 0.1 --folds 2 --k-walks 1 --k-candidates 2,0.5 --jobs 2";
+                           "--lambda 0.1 --folds 2 --k-walks 1 --k-candidates 2,0.5 "
+                           "--inputs drop_r15mm,k2_5x5,K3,K4 --jobs 2";
   const auto r = runCli(args);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("held-out r2"), std::string::npos) << r.output;
@@ -98,6 +99,7 @@ TEST_F(ExperimentCommands, TrainWritesAValidatedModelThatWalks) {
   EXPECT_EQ(doc["selection"]["candidates"], nlohmann::json::parse("[2.0, 0.5]"));
   EXPECT_NE(doc["training"]["command"].get<std::string>().find("--k-candidates 2,0.5"),
             std::string::npos);
+  EXPECT_EQ(doc["inputs"], nlohmann::json::parse(R"(["drop_r15mm", "k2_5x5", "K3", "K4"])"));
   EXPECT_NE(r.output.find("train: k = "), std::string::npos) << r.output;
 
   const std::string first = readFile(model);

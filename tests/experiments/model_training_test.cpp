@@ -112,6 +112,32 @@ TEST(ModelTraining, CollectsAndWalksOnlyTheFamiliesGiven) {
   EXPECT_THROW((void)trainSlipModel(o), InputError);
 }
 
+// Inputs no selector can give, and repeated k candidates, fail before any
+// walk: no sample file is started.
+TEST(ModelTraining, RefusesBadInputsAndCandidatesBeforeCollecting) {
+  const ScratchDirectory dir;
+  std::ostringstream log;
+  ModelTrainingOptions o = tinyTraining(dir, log);
+  const auto refused = [&](const std::string& fragment) {
+    try {
+      (void)trainSlipModel(o);
+      ADD_FAILURE() << "accepted; expected an error with '" << fragment << "'";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "model.data" / "samples-families.csv"));
+  };
+  o.inputs = {"K3", "height"};
+  refused("model input 'height' is neither a terrain descriptor nor K1..K4");
+  o.inputs = {"K4", "drop_r15mm", "K4"};
+  refused("model input 'K4' given twice");
+  o.inputs.clear();
+  refused("no model input");
+  o.inputs = {"K4", "drop_r15mm"};
+  o.k_candidates = {1.0, 2.0, 1.0};
+  refused("k candidate 1 given twice");
+}
+
 void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path) << text;
 }

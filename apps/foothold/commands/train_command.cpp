@@ -33,6 +33,7 @@ struct TrainOptions {
   int policy_rounds = 0;
   int k_walks = 5;
   std::string k_candidates;  ///< empty: the library's default
+  std::string inputs;        ///< empty: defaultModelInputs()
   bool walk_penalties = true;
   std::string sources = "families";
   std::string basis;
@@ -55,6 +56,13 @@ std::string formatKCandidates(const std::vector<double>& ks) {
   return text;
 }
 
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names)
+    text += (text.empty() ? "" : ",") + name;
+  return text;
+}
+
 std::string commandLine(const TrainOptions& o) {
   std::string line = fmt::format(
       "foothold train --out {} --seed {} --sources {} --folds {} "
@@ -66,6 +74,7 @@ std::string commandLine(const TrainOptions& o) {
   if (o.policy_rounds > 0) line += fmt::format(" --policy-rounds {}", o.policy_rounds);
   if (o.k_walks != 5) line += fmt::format(" --k-walks {}", o.k_walks);
   if (!o.k_candidates.empty()) line += " --k-candidates " + o.k_candidates;
+  if (!o.inputs.empty()) line += " --inputs " + o.inputs;
   if (o.basis.empty() && !o.walk_penalties) line += " --no-walk-penalties";
   if (o.basis.empty() && o.learners != "ridge") line += " --learners " + o.learners;
   if (o.basis == "boosted-trees") {
@@ -91,6 +100,7 @@ void runTrain(const TrainOptions& o) {
     for (const std::string& name : splitList(o.families, "--families"))
       options.families.push_back(parseTerrainFamily(name));
   }
+  if (!o.inputs.empty()) options.inputs = splitList(o.inputs, "--inputs");
   options.policy_rounds = o.policy_rounds;
   options.k_walks = o.k_walks;
   if (!o.k_candidates.empty()) {
@@ -190,6 +200,10 @@ void addTrainCommand(CLI::App& app) {
       "Without --basis: choose k by walking the cross-validated basis with its own ridge "
       "penalty only (default: every penalty of the grid walks with every k, and the pair that "
       "walks best is written).");
+  sub->add_option("--inputs", options->inputs,
+                  "Comma-separated inputs of the model, each a terrain descriptor or K1..K4 "
+                  "(default: " +
+                      joinNames(defaultModelInputs()) + ").");
   sub->add_option("--sources", options->sources,
                   "Collections pooled, comma-separated from families, random, primitives "
                   "(default families).");
