@@ -49,18 +49,19 @@ struct TrainOptions {
   std::uint64_t cv_seed = 1;
 };
 
-std::string formatKCandidates(const std::vector<double>& ks) {
-  std::string text;
-  for (const double k : ks)
-    text += (text.empty() ? "" : ",") + formatNumber(k);
-  return text;
-}
-
+// The comma-separated form the list options take, for their help texts.
 std::string joinNames(const std::vector<std::string>& names) {
   std::string text;
   for (const std::string& name : names)
     text += (text.empty() ? "" : ",") + name;
   return text;
+}
+
+std::string formatKCandidates(const std::vector<double>& ks) {
+  std::vector<std::string> texts;
+  for (const double k : ks)
+    texts.push_back(formatNumber(k));
+  return joinNames(texts);
 }
 
 std::string commandLine(const TrainOptions& o) {

@@ -69,6 +69,7 @@ struct ModelTrainingOptions {
   /// protocol's failure_slip (1.0) when it fell, failed to start or
   /// diverged. 0 = no walks: the selector's default k.
   int k_walks = 5;
+  /// The weights compared, each in 0..1e6, none twice (checked when k_walks > 0).
   std::vector<double> k_candidates{1.0, 2.0, 4.0, 8.0, 16.0};
   /// When the settings are searched (`model` empty) and k_walks > 0, the
   /// ridge penalty is chosen by walking too: every candidate of the chosen
@@ -77,6 +78,8 @@ struct ModelTrainingOptions {
   /// geometric mean cost is the model written.
   /// false: only the r² choice walks.
   bool walk_penalties = true;
+  /// The model's inputs: terrain descriptors and K1..K4, each once (what a
+  /// selector can give for every cell), checked before anything is collected.
   std::vector<std::string> inputs = defaultModelInputs();
   /// The learner's settings; empty = chosen by cross-validation over `grid`.
   std::optional<SlipModelOptions> model;
