@@ -22,6 +22,7 @@
 #include "foothold/harness/progress_line.hpp"
 #include "foothold/learning/sample_set.hpp"
 #include "foothold/robot/leg_id.hpp"
+#include "foothold/selection/slip_model_planner.hpp"
 
 namespace foothold {
 namespace {
@@ -132,17 +133,11 @@ void learnFromFiles(const ModelTrainingOptions& o, const std::vector<std::filesy
 // misspelt name fails at once, not after minutes of walking.
 void validateModelInputs(const std::vector<std::string>& inputs) {
   if (inputs.empty()) throw InputError("train: no model input");
-  for (const std::string& name : inputs) {
-    const auto& descriptors = descriptorNames();
-    if (isCoefficientName(name) ||
-        std::find(descriptors.begin(), descriptors.end(), name) != descriptors.end()) {
-      continue;
-    }
-    std::string valid = "K1, K2, K3, K4";
-    for (std::string_view d : descriptors)
-      valid += ", " + std::string(d);
-    throw InputError("train: model input '" + name +
-                     "' is neither a terrain descriptor nor K1..K4 (" + valid + ")");
+  try {
+    for (const std::string& name : inputs)
+      requireSlipModelInput(name);
+  } catch (const InputError& e) {
+    throw InputError(std::string("train: ") + e.what());
   }
   if (const RepeatedItem r = firstRepeat(inputs); r.again < inputs.size()) {
     throw InputError("train: model input '" + inputs[r.again] + "' given twice");

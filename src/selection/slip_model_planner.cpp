@@ -14,22 +14,32 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kCoefficientNames{"K1", "K2", "K3", "K4"};
 
+// Where input `name` comes from: descriptor d as d, K(k+1) as -1 - k.
 int inputSource(const std::string& name) {
+  requireSlipModelInput(name);
   const auto& names = descriptorNames();
   for (std::size_t d = 0; d < names.size(); ++d) {
     if (names[d] == name) return static_cast<int>(d);
   }
-  for (std::size_t k = 0; k < kCoefficientNames.size(); ++k) {
-    if (kCoefficientNames[k] == name) return -1 - static_cast<int>(k);
-  }
-  std::string valid = "K1, K2, K3, K4";
-  for (std::string_view n : names)
-    valid += ", " + std::string(n);
-  throw InputError("slip model input '" + name + "' is neither a terrain descriptor nor K1..K4 (" +
-                   valid + ")");
+  const auto k = std::find(kCoefficientNames.begin(), kCoefficientNames.end(), name);
+  return -1 - static_cast<int>(k - kCoefficientNames.begin());
 }
 
 }  // namespace
+
+void requireSlipModelInput(std::string_view name) {
+  const auto& descriptors = descriptorNames();
+  if (std::find(kCoefficientNames.begin(), kCoefficientNames.end(), name) !=
+          kCoefficientNames.end() ||
+      std::find(descriptors.begin(), descriptors.end(), name) != descriptors.end()) {
+    return;
+  }
+  std::string valid = "K1, K2, K3, K4";
+  for (std::string_view d : descriptors)
+    valid += ", " + std::string(d);
+  throw InputError("model input '" + std::string(name) +
+                   "' is neither a terrain descriptor nor K1..K4 (" + valid + ")");
+}
 
 SlipModelPlanner::SlipModelPlanner(std::shared_ptr<const SlipModel> model,
                                    const LearnedPlannerParams& params,

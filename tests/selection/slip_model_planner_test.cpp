@@ -11,6 +11,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "foothold/core/error.hpp"
@@ -155,8 +156,25 @@ TEST(SlipModelPlanner, RefusesAnInputItCannotCompute) {
   options.basis = SlipBasisKind::kPolynomial;
   options.degree = 1;
   const auto model = std::make_shared<const SlipModel>(SlipModel::fit(data, options));
-  EXPECT_THROW(SlipModelPlanner{model}, InputError);
+  try {
+    SlipModelPlanner selector{model};
+    ADD_FAILURE() << "a model input named 'wetness' was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "model input 'wetness' is neither a terrain descriptor nor K1..K4"),
+              std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(SlipModelPlanner{nullptr}, InputError);
+}
+
+TEST(SlipModelPlanner, InputNamesAreTheDescriptorsAndTheCoefficients) {
+  for (std::string_view name : descriptorNames())
+    EXPECT_NO_THROW(requireSlipModelInput(name)) << name;
+  for (std::string_view name : {"K1", "K2", "K3", "K4"})
+    EXPECT_NO_THROW(requireSlipModelInput(name)) << name;
+  for (std::string_view name : {"", "K5", "k1", "slope ", "wetness"})
+    EXPECT_THROW(requireSlipModelInput(name), InputError) << name;
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "foothold/features/terrain_descriptors.hpp"
@@ -23,6 +24,12 @@
 #include "foothold/selection/surface_planner.hpp"
 
 namespace foothold {
+
+/// Checks that a slip model may take `name` as an input: a terrain
+/// descriptor (descriptorNames()) or one of K1..K4, which SlipModelPlanner
+/// gives a model for every cell. InputError naming it and the valid names
+/// otherwise. Training checks its inputs with this before collecting.
+void requireSlipModelInput(std::string_view name);
 
 /// The learned planner over a descriptor model.
 class SlipModelPlanner final : public FootholdPlanner {
