@@ -1,5 +1,6 @@
 set(control_sources gait_params.cpp walk_path.cpp foothold_source.cpp
-    standing_pose.cpp stance_recorder.cpp trunk_clearance.cpp walking_controller.cpp
+    standing_pose.cpp stance_recorder.cpp trunk_clearance.cpp foothold_pitch.cpp
+    walking_controller.cpp
     kinematic_robot.cpp)
 set(control_depends foothold::robot foothold::features foothold::grid Eigen3::Eigen)
 # The adapter to the selection module's planners is built when that module is.

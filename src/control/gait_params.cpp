@@ -63,6 +63,7 @@ void GaitParams::validate() const {
   requireRange(levelling_gain, 0.0, 50.0, false, "levelling_gain");
   requireRange(max_levelling, 0.0, 45.0 * kRadiansPerDegree, false, "max_levelling_deg",
                kRadiansPerDegree);
+  requireRange(pitch_follows_footholds, 0.0, 1.0, false, "pitch_follows_footholds");
   requireRange(stand_time, 0.0, 10.0, false, "stand_time");
 }
 
@@ -98,6 +99,7 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
 
   root.read("levelling_gain", p.levelling_gain);
   root.readDegrees("max_levelling_deg", p.max_levelling);
+  root.read("pitch_follows_footholds", p.pitch_follows_footholds);
   root.read("stand_time", p.stand_time);
   root.finish();
   root.withSource([&] { p.validate(); });

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "foothold/control/foothold_pitch.hpp"
 #include "foothold/control/trunk_clearance.hpp"
 #include "foothold/core/error.hpp"
 #include "foothold/robot/leg_kinematics.hpp"
@@ -152,6 +153,7 @@ void WalkingController::start(const RobotSensors& sensors) {
     leg.centre = leg.hold;
     leg.stance_counted = true;
     foothold_heights_[static_cast<std::size_t>(l)] = leg.hold.z() - radius;
+    leg_footholds_[static_cast<std::size_t>(l)] = leg.hold - Eigen::Vector3d(0, 0, radius);
   }
   next_foothold_slot_ = 0;
   final_heading_ = yaw_;
@@ -189,8 +191,14 @@ const RobotCommand& WalkingController::update(const RobotSensors& sensors) {
     const double limit = gait_.max_levelling;
     roll_correction_ =
         std::clamp(roll_correction_ - gait_.levelling_gain * sensors.imu_roll * dt, -limit, limit);
+    // Level, or a fraction of the footholds' pitch (stairs).
+    const double pitch_target =
+        gait_.pitch_follows_footholds > 0.0
+            ? gait_.pitch_follows_footholds * footholdPitch(leg_footholds_, yaw_)
+            : 0.0;
     pitch_correction_ = std::clamp(
-        pitch_correction_ - gait_.levelling_gain * sensors.imu_pitch * dt, -limit, limit);
+        pitch_correction_ - gait_.levelling_gain * (sensors.imu_pitch - pitch_target) * dt, -limit,
+        limit);
   }
 
   // Body height: the mean of the last six footholds plus the clearance,
@@ -577,6 +585,7 @@ void WalkingController::touchDown(int l, const RobotSensors& sensors, bool conta
   leg.touchdown_in_trunk = commanded_.inverse() * leg.hold;
   const double ground = (contact ? foot.z() : leg.hold.z()) - model_->leg().foot.radius;
   foothold_heights_[static_cast<std::size_t>(next_foothold_slot_)] = ground;
+  leg_footholds_[static_cast<std::size_t>(l)] = Eigen::Vector3d(leg.hold.x(), leg.hold.y(), ground);
   next_foothold_slot_ = (next_foothold_slot_ + 1) % kLegCount;
 
   GaitEvent event;

@@ -42,13 +42,15 @@ TEST(GaitParamsTest, ShippedConfigHoldsTheDefaults) {
   EXPECT_DOUBLE_EQ(p.height_search_step, d.height_search_step);
   EXPECT_DOUBLE_EQ(p.levelling_gain, d.levelling_gain);
   EXPECT_NEAR(p.max_levelling, d.max_levelling, 1e-15);
+  EXPECT_DOUBLE_EQ(p.pitch_follows_footholds, d.pitch_follows_footholds);
   EXPECT_DOUBLE_EQ(p.stand_time, d.stand_time);
 }
 
 TEST(GaitParamsTest, ParsesValuesAndConvertsDegrees) {
   const GaitParams p = parseGaitParams(
       "step_length: 0.05\nturn_step_deg: 10\ntrunk_height: 0.05\nselect_at: before-swing\n"
-      "swing_end_radius: 0\n");
+      "swing_end_radius: 0\npitch_follows_footholds: 0.5\n");
+  EXPECT_DOUBLE_EQ(p.pitch_follows_footholds, 0.5);
   EXPECT_DOUBLE_EQ(p.swing_end_radius, 0.0);
   EXPECT_DOUBLE_EQ(p.step_length, 0.05);
   EXPECT_NEAR(p.turn_step, 10.0 * std::numbers::pi / 180.0, 1e-15);
@@ -77,6 +79,8 @@ TEST(GaitParamsTest, RejectsBadInputNamingTheKey) {
   expectError("select_at: sometime\n", "select_at");
   expectError("swing_end_radius: 0.06\n", "swing_end_radius");
   expectError("swing_end_radius: -0.001\n", "swing_end_radius");
+  expectError("pitch_follows_footholds: 1.5\n", "pitch_follows_footholds");
+  expectError("pitch_follows_footholds: -0.1\n", "pitch_follows_footholds");
   expectError("[1, 2]\n", "mapping");
   expectError("step_length: [0.1]\n", "step_length");
 }

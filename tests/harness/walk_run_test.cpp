@@ -224,6 +224,27 @@ TEST(WalkRunTest, ImuLevellingKeepsTheTrunkLevelOnASideSlope) {
   EXPECT_LT(meanTilt(levelled), 0.75 * meanTilt(unlevelled));
 }
 
+double meanPitchOfSecondHalf(const WalkResult& r) {
+  double sum = 0.0;
+  const std::size_t half = r.trajectory.size() / 2;
+  for (std::size_t i = half; i < r.trajectory.size(); ++i)
+    sum += r.trajectory[i].pitch;
+  return sum / static_cast<double>(r.trajectory.size() - half);
+}
+
+TEST(WalkRunTest, PitchFollowingTheFootholdsTiltsTheTrunkWithAnIncline) {
+  // Up a 10° incline: level by default, nose up by the incline with the
+  // footholds' pitch followed in full (a negative pitch raises the nose).
+  WalkSetup setup = setupFor(plane(1.2, 10.0, 0.0), "forward 0.3", 3);
+  const WalkResult level = runWalk(setup);
+  setup.gait.pitch_follows_footholds = 1.0;
+  const WalkResult following = runWalk(setup);
+  ASSERT_TRUE(level.completed);
+  ASSERT_TRUE(following.completed);
+  EXPECT_LT(std::abs(meanPitchOfSecondHalf(level)), 1.5 * kRadiansPerDegree);
+  EXPECT_NEAR(meanPitchOfSecondHalf(following), -10.0 * kRadiansPerDegree, 2.5 * kRadiansPerDegree);
+}
+
 TEST(WalkRunTest, WalkingOffACliffIsAFallNotAnError) {
   HeightGrid terrain = plane(1.0);
   for (int i = 0; i < terrain.rows(); ++i) {

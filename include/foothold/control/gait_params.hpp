@@ -121,6 +121,10 @@ struct GaitParams {
   double levelling_gain = 2.0;
   /// Limit of the levelling correction of roll and pitch [rad], [0, 45°].
   double max_levelling = 20.0 * std::numbers::pi / 180.0;
+  /// Fraction of the footholds' pitch (control/foothold_pitch.hpp) the
+  /// levelling holds the trunk at instead of level, [0, 1]; 0 (the paper's
+  /// level trunk) by default, 1 on stairs (docs/control.md "Body control").
+  double pitch_follows_footholds = 0.0;
   /// Standing time before the first step and after the last [s], [0, 10].
   double stand_time = 0.3;
 

@@ -210,6 +210,9 @@ class WalkingController {
   double end_yaw_ = 0.0;
   // Heights of the last six footholds (ring buffer) [m].
   std::array<double, kLegCount> foothold_heights_{};
+  // Each leg's last foothold (the ground under its foot at touch-down), for
+  // the pitch the levelling may follow.
+  std::array<Eigen::Vector3d, kLegCount> leg_footholds_{};
   int next_foothold_slot_ = 0;
 
   double final_heading_ = 0.0;
