@@ -64,6 +64,8 @@ void GaitParams::validate() const {
   requireRange(max_levelling, 0.0, 45.0 * kRadiansPerDegree, false, "max_levelling_deg",
                kRadiansPerDegree);
   requireRange(pitch_follows_footholds, 0.0, 1.0, false, "pitch_follows_footholds");
+  requireRange(pitch_dead_band, 0.0, 45.0 * kRadiansPerDegree, false, "pitch_dead_band_deg",
+               kRadiansPerDegree);
   requireRange(stand_time, 0.0, 10.0, false, "stand_time");
 }
 
@@ -100,6 +102,8 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
   root.read("levelling_gain", p.levelling_gain);
   root.readDegrees("max_levelling_deg", p.max_levelling);
   root.read("pitch_follows_footholds", p.pitch_follows_footholds);
+  root.read("pitch_steps_only", p.pitch_steps_only);
+  root.readDegrees("pitch_dead_band_deg", p.pitch_dead_band);
   root.read("stand_time", p.stand_time);
   root.finish();
   root.withSource([&] { p.validate(); });

@@ -154,6 +154,7 @@ void WalkingController::start(const RobotSensors& sensors) {
     leg.stance_counted = true;
     foothold_heights_[static_cast<std::size_t>(l)] = leg.hold.z() - radius;
     leg_footholds_[static_cast<std::size_t>(l)] = leg.hold - Eigen::Vector3d(0, 0, radius);
+    recordGroundPitch(l);
   }
   next_foothold_slot_ = 0;
   final_heading_ = yaw_;
@@ -191,13 +192,8 @@ const RobotCommand& WalkingController::update(const RobotSensors& sensors) {
     const double limit = gait_.max_levelling;
     roll_correction_ =
         std::clamp(roll_correction_ - gait_.levelling_gain * sensors.imu_roll * dt, -limit, limit);
-    // Level, or a fraction of the footholds' pitch (stairs).
-    const double pitch_target =
-        gait_.pitch_follows_footholds > 0.0
-            ? gait_.pitch_follows_footholds * footholdPitch(leg_footholds_, yaw_)
-            : 0.0;
     pitch_correction_ = std::clamp(
-        pitch_correction_ - gait_.levelling_gain * (sensors.imu_pitch - pitch_target) * dt, -limit,
+        pitch_correction_ - gait_.levelling_gain * (sensors.imu_pitch - pitchTarget()) * dt, -limit,
         limit);
   }
 
@@ -574,6 +570,25 @@ void WalkingController::updatePlacement(const RobotSensors& sensors) {
   }
 }
 
+double WalkingController::pitchTarget() const noexcept {
+  // Level (the paper), or a fraction of the footholds' pitch (stairs).
+  if (!(gait_.pitch_follows_footholds > 0.0)) return 0.0;
+  const double pitch = gait_.pitch_steps_only ? stepPitch(leg_footholds_, leg_ground_pitches_, yaw_)
+                                              : footholdPitch(leg_footholds_, yaw_);
+  return gait_.pitch_follows_footholds * softDeadBand(pitch, gait_.pitch_dead_band);
+}
+
+void WalkingController::recordGroundPitch(int l) {
+  // Asked of the source only when the option needs it: two height lookups
+  // per touch-down.
+  if (!gait_.pitch_steps_only || !(gait_.pitch_follows_footholds > 0.0)) return;
+  const Eigen::Vector2d xy = leg_footholds_[static_cast<std::size_t>(l)].head<2>();
+  const Eigen::Vector2d along =
+      kGroundPitchHalfSpan * Eigen::Vector2d(std::cos(yaw_), std::sin(yaw_));
+  leg_ground_pitches_[static_cast<std::size_t>(l)] =
+      groundPitch(source_->terrainHeight(xy - along), source_->terrainHeight(xy + along));
+}
+
 void WalkingController::touchDown(int l, const RobotSensors& sensors, bool contact) {
   Leg& leg = legs_[static_cast<std::size_t>(l)];
   const Eigen::Vector3d foot =
@@ -586,6 +601,7 @@ void WalkingController::touchDown(int l, const RobotSensors& sensors, bool conta
   const double ground = (contact ? foot.z() : leg.hold.z()) - model_->leg().foot.radius;
   foothold_heights_[static_cast<std::size_t>(next_foothold_slot_)] = ground;
   leg_footholds_[static_cast<std::size_t>(l)] = Eigen::Vector3d(leg.hold.x(), leg.hold.y(), ground);
+  recordGroundPitch(l);
   next_foothold_slot_ = (next_foothold_slot_ + 1) % kLegCount;
 
   GaitEvent event;

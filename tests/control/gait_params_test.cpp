@@ -43,14 +43,31 @@ TEST(GaitParamsTest, ShippedConfigHoldsTheDefaults) {
   EXPECT_DOUBLE_EQ(p.levelling_gain, d.levelling_gain);
   EXPECT_NEAR(p.max_levelling, d.max_levelling, 1e-15);
   EXPECT_DOUBLE_EQ(p.pitch_follows_footholds, d.pitch_follows_footholds);
+  EXPECT_EQ(p.pitch_steps_only, d.pitch_steps_only);
+  EXPECT_DOUBLE_EQ(p.pitch_dead_band, d.pitch_dead_band);
   EXPECT_DOUBLE_EQ(p.stand_time, d.stand_time);
+}
+
+TEST(GaitParamsTest, ShippedStepsConfigFollowsTheStepsOnly) {
+  const GaitParams p =
+      loadGaitParams(std::string(FOOTHOLD_SOURCE_DIR) + "/configs/gait-follow-steps.yaml");
+  const GaitParams d;
+  EXPECT_DOUBLE_EQ(p.pitch_follows_footholds, 1.0);
+  EXPECT_TRUE(p.pitch_steps_only);
+  EXPECT_NEAR(p.pitch_dead_band, 4.0 * std::numbers::pi / 180.0, 1e-15);
+  // Everything else is the default gait.
+  EXPECT_DOUBLE_EQ(p.step_length, d.step_length);
+  EXPECT_DOUBLE_EQ(p.levelling_gain, d.levelling_gain);
 }
 
 TEST(GaitParamsTest, ParsesValuesAndConvertsDegrees) {
   const GaitParams p = parseGaitParams(
       "step_length: 0.05\nturn_step_deg: 10\ntrunk_height: 0.05\nselect_at: before-swing\n"
-      "swing_end_radius: 0\npitch_follows_footholds: 0.5\n");
+      "swing_end_radius: 0\npitch_follows_footholds: 0.5\npitch_steps_only: true\n"
+      "pitch_dead_band_deg: 4\n");
   EXPECT_DOUBLE_EQ(p.pitch_follows_footholds, 0.5);
+  EXPECT_TRUE(p.pitch_steps_only);
+  EXPECT_NEAR(p.pitch_dead_band, 4.0 * std::numbers::pi / 180.0, 1e-15);
   EXPECT_DOUBLE_EQ(p.swing_end_radius, 0.0);
   EXPECT_DOUBLE_EQ(p.step_length, 0.05);
   EXPECT_NEAR(p.turn_step, 10.0 * std::numbers::pi / 180.0, 1e-15);
@@ -81,6 +98,9 @@ TEST(GaitParamsTest, RejectsBadInputNamingTheKey) {
   expectError("swing_end_radius: -0.001\n", "swing_end_radius");
   expectError("pitch_follows_footholds: 1.5\n", "pitch_follows_footholds");
   expectError("pitch_follows_footholds: -0.1\n", "pitch_follows_footholds");
+  expectError("pitch_dead_band_deg: 50\n", "pitch_dead_band_deg");
+  expectError("pitch_dead_band_deg: -1\n", "pitch_dead_band_deg");
+  expectError("pitch_steps_only: sometimes\n", "pitch_steps_only");
   expectError("[1, 2]\n", "mapping");
   expectError("step_length: [0.1]\n", "step_length");
 }

@@ -245,6 +245,31 @@ TEST(WalkRunTest, PitchFollowingTheFootholdsTiltsTheTrunkWithAnIncline) {
   EXPECT_NEAR(meanPitchOfSecondHalf(following), -10.0 * kRadiansPerDegree, 2.5 * kRadiansPerDegree);
 }
 
+TEST(WalkRunTest, PitchFollowingTheStepsOnlyKeepsAnInclineLevelAndTiltsUpStairs) {
+  // The ground under each foot explains an incline's pitch, so following
+  // only the steps keeps the trunk level there...
+  WalkSetup incline = setupFor(plane(1.2, 10.0, 0.0), "forward 0.3", 3);
+  incline.gait.pitch_follows_footholds = 1.0;
+  incline.gait.pitch_steps_only = true;
+  const WalkResult on_incline = runWalk(incline);
+  ASSERT_TRUE(on_incline.completed);
+  EXPECT_LT(std::abs(meanPitchOfSecondHalf(on_incline)), 1.5 * kRadiansPerDegree);
+  // ...while up a flight of steps (level treads) the nose goes up.
+  const FamilyScene scene = generateFamilyScene(TerrainFamily::kStairs, 2);
+  WalkSetup stairs = setupFor(scene.heights, "forward 0.4", 2);
+  stairs.start = scene.start;
+  const WalkResult level = runWalk(stairs);
+  stairs.gait.pitch_follows_footholds = 1.0;
+  stairs.gait.pitch_steps_only = true;
+  const WalkResult following = runWalk(stairs);
+  ASSERT_TRUE(level.completed);
+  ASSERT_TRUE(following.completed);
+  EXPECT_LT(meanPitchOfSecondHalf(following),
+            meanPitchOfSecondHalf(level) - 2.0 * kRadiansPerDegree)
+      << "level " << meanPitchOfSecondHalf(level) / kRadiansPerDegree << " deg, following "
+      << meanPitchOfSecondHalf(following) / kRadiansPerDegree << " deg";
+}
+
 TEST(WalkRunTest, WalkingOffACliffIsAFallNotAnError) {
   HeightGrid terrain = plane(1.0);
   for (int i = 0; i < terrain.rows(); ++i) {

@@ -125,6 +125,13 @@ struct GaitParams {
   /// levelling holds the trunk at instead of level, [0, 1]; 0 (the paper's
   /// level trunk) by default, 1 on stairs (docs/control.md "Body control").
   double pitch_follows_footholds = 0.0;
+  /// With pitch_follows_footholds > 0: follow only the footholds' pitch
+  /// less the median pitch of the mapped ground under the feet (stepPitch),
+  /// so that an incline keeps a level trunk and a flight of steps does not.
+  bool pitch_steps_only = false;
+  /// Pitch the levelling ignores before following (softDeadBand) [rad],
+  /// [0, 45°]; 0 by default.
+  double pitch_dead_band = 0.0;
   /// Standing time before the first step and after the last [s], [0, 10].
   double stand_time = 0.3;
 

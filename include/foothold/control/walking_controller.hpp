@@ -171,6 +171,10 @@ class WalkingController {
   void endTransfer(const RobotSensors& sensors);
   void updatePlacement(const RobotSensors& sensors);
   void touchDown(int leg, const RobotSensors& sensors, bool contact);
+  // The pitch the levelling holds the trunk at (0 = level).
+  [[nodiscard]] double pitchTarget() const noexcept;
+  // leg_ground_pitches_[l] for leg l's foothold just recorded.
+  void recordGroundPitch(int leg);
   void chooseFootholds(const std::array<int, 3>& legs);
   void planApproach(Leg& leg, const Eigen::Vector3d& foothold) const;
   [[nodiscard]] double terrainUnderTrunk(const Eigen::Vector2d& xy, double yaw) const;
@@ -213,6 +217,9 @@ class WalkingController {
   // Each leg's last foothold (the ground under its foot at touch-down), for
   // the pitch the levelling may follow.
   std::array<Eigen::Vector3d, kLegCount> leg_footholds_{};
+  // The ground's pitch at each of them (groundPitch; NaN unknown), with
+  // pitch_steps_only.
+  std::array<double, kLegCount> leg_ground_pitches_{};
   int next_foothold_slot_ = 0;
 
   double final_heading_ = 0.0;

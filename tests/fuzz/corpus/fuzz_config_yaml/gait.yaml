@@ -31,4 +31,7 @@ height_rate: 0.05            # largest speed of the commanded trunk height [m/s]
 height_search_step: 0.01     # trunk-height step when no foothold is acceptable [m], (0, 0.05]
 levelling_gain: 2.0          # integral gain of roll/pitch levelling [1/s], [0, 50]; 0 = off
 max_levelling_deg: 20        # limit of the levelling correction [deg], [0, 45]
+pitch_follows_footholds: 0    # fraction of the footholds' pitch the trunk is levelled to, [0, 1]; 0 = level (the paper), 1 = follow (stairs)
+pitch_steps_only: false      # follow only the footholds' pitch less the ground's slope under the feet (steps, not inclines)
+pitch_dead_band_deg: 0       # pitch the levelling ignores before following [deg], [0, 45]
 stand_time: 0.3              # standing before the first and after the last step [s], [0, 10]
