@@ -264,6 +264,7 @@ SlipModel chooseByWalking(const ModelTrainingOptions& o, const std::vector<SlipM
   g.seed = deriveSeed(o.seed, SeedStream::kTrainingSelection, 0);
   g.jobs = o.jobs;
   g.families = o.families;
+  if (o.gait) g.gait = *o.gait;
   const std::size_t ks = o.k_candidates.size();
   for (std::size_t m = 0; m < finalists.size(); ++m) {
     const auto shared = std::make_shared<const SlipModel>(finalists[m]);
@@ -382,6 +383,8 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
     CollectionProtocol protocol = defaultCollectionProtocol(strategy, o.quick);
     protocol.seed = o.seed;
     protocol.families.families = o.families;
+    protocol.gait = o.gait;
+    protocol.gait_name = o.gait_name;
     if (strategy == CollectionStrategy::kFamilies) protocol.trials = familyTrials(o, protocol);
     const std::filesystem::path path =
         work / ("samples-" + std::string(toString(strategy)) + ".csv");
@@ -403,6 +406,8 @@ ModelTrainingResult trainSlipModel(const ModelTrainingOptions& o) {
     CollectionProtocol protocol = defaultCollectionProtocol(CollectionStrategy::kFamilies, o.quick);
     protocol.seed = o.seed + static_cast<std::uint64_t>(round) + 1;
     protocol.families.families = o.families;
+    protocol.gait = o.gait;
+    protocol.gait_name = o.gait_name;
     protocol.trials = familyTrials(o, protocol);
     protocol.policy = std::make_shared<const SlipModel>(result.model);
     const std::string name = "families-policy" + std::to_string(round + 1);

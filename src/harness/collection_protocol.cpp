@@ -96,6 +96,11 @@ void CollectionProtocol::validate() const {
   planner.validate();
   require(!policy || strategy == CollectionStrategy::kFamilies,
           "a policy model chooses the footholds of the families strategy only");
+  if (gait) {
+    gait->validate();
+    require(!gait_name.empty() && gait_name != "built-in",
+            "a gait other than the built-in one needs a name of its own");
+  }
   require(trials <= 10'000'000, "trials " + std::to_string(trials) + " is more than 10^7");
   if (strategy == CollectionStrategy::kRandom) {
     random.rough.validate();
@@ -185,9 +190,9 @@ std::string protocolDescription(const CollectionProtocol& protocol) {
     std::snprintf(digest, sizeof digest, "fnv1a64:%016" PRIx64, hash.value());
     j["planner"] = {{"kind", "learned"}, {"window", protocol.planner.window}, {"model", digest}};
   }
-  // The robot, gait and simulator are the built-in defaults.
+  // The robot and simulator are the built-in defaults; the gait may not be.
   j["robot"] = "built-in";
-  j["gait"] = "built-in";
+  j["gait"] = protocol.gait ? protocol.gait_name : std::string("built-in");
   j["simulation"] = "built-in";
   if (protocol.strategy == CollectionStrategy::kRandom) {
     const RandomStrategyParams& r = protocol.random;

@@ -128,6 +128,7 @@ WalkSetup baseSetup(const CollectionProtocol& protocol, double distance, std::ui
     setup.planner.selector.window = protocol.planner.window;
     setup.planner.selector.certainty = protocol.planner.certainty;
   }
+  if (protocol.gait) setup.gait = *protocol.gait;
   setup.seed = seed;
   setup.record_trajectory = false;
   return setup;

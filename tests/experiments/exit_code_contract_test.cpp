@@ -69,6 +69,7 @@ TEST_F(ExitCodeContract, EveryBadValueIsExitTwoWithTheToolsErrorLine) {
       {"train --inputs K3,,K4 --out OUT.json", "--inputs"},
       {"train --no-walk-penalties --basis hinge --out OUT.json", "--no-walk-penalties"},
       {"train --families pits,nowhere --out OUT.json", "nowhere"},
+      {"train --gait /nonexistent/steps.yaml --out OUT.json", "cannot read gait file"},
       {"train --families pits,,stairs --out OUT.json", "--families"},
       {"train --families pits,stairs,pits --out OUT.json", "pits given twice"},
       {"train --sources families,,random --out OUT.json", "--sources: empty item"},

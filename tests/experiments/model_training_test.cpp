@@ -8,10 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "foothold/core/error.hpp"
+#include "foothold/harness/sample_files.hpp"
 #include "foothold/learning/sample_set.hpp"
 #include "support/scratch_directory.hpp"
 
@@ -110,6 +113,40 @@ TEST(ModelTraining, CollectsAndWalksOnlyTheFamiliesGiven) {
   o.sources = {CollectionStrategy::kFamilies};
   o.families.clear();
   EXPECT_THROW((void)trainSlipModel(o), InputError);
+}
+
+// With a gait given, the collection is described by its name, so that one
+// walked with the built-in gait is not reused for it, and its walks and the
+// k walks slip otherwise.
+TEST(ModelTraining, CollectsAndWalksWithTheGaitGiven) {
+  const ScratchDirectory dir;
+  const auto train = [&dir](std::optional<GaitParams> gait) {
+    std::ostringstream log;
+    ModelTrainingOptions o = tinyTraining(dir, log);
+    o.families = {TerrainFamily::kStairs};
+    o.family_trials = 2;
+    o.model = hinge(1.0);
+    o.k_candidates = {8.0};
+    o.gait = gait;
+    if (gait) o.gait_name = "steps";
+    (void)trainSlipModel(o);
+    return loadSlipModel(o.out);
+  };
+  const auto gaitOfCollection = [&dir] {
+    const SampleFileInfo info =
+        readSampleSidecar(dir.path() / "model.data" / "samples-families.csv");
+    return nlohmann::json::parse(info.protocol).at("gait").get<std::string>();
+  };
+  const SlipModel level = train(std::nullopt);
+  EXPECT_EQ(gaitOfCollection(), "built-in");
+  GaitParams steps;
+  steps.pitch_follows_footholds = 1.0;
+  steps.pitch_steps_only = true;
+  const SlipModel pitched = train(steps);  // the same work directory
+  EXPECT_EQ(gaitOfCollection(), "steps");
+  ASSERT_TRUE(level.selection().has_value());
+  ASSERT_TRUE(pitched.selection().has_value());
+  EXPECT_NE(level.selection()->scores.front(), pitched.selection()->scores.front());
 }
 
 // Inputs no selector can give, and repeated k candidates, fail before any

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foothold/core/error.hpp"
+#include "foothold/harness/sample_collector.hpp"
 #include "support/collection_test_support.hpp"
 
 namespace foothold {
@@ -146,6 +147,31 @@ TEST(CollectionProtocol, PrimitiveSweepValuesAreDistinct) {
   CollectionProtocol fine = defaultCollectionProtocol(CollectionStrategy::kPrimitives);
   fine.primitives.yaws_deg = {0.0, 45.0, 359.0};
   EXPECT_NO_THROW(fine.validate());
+}
+
+// The gait is part of the experiment too: a collection walked with another
+// gait is another collection, and its walks use that gait.
+TEST(CollectionProtocol, AGaitOtherThanTheBuiltInOneIsNamedAndWalked) {
+  const CollectionProtocol builtin = defaultCollectionProtocol(CollectionStrategy::kFamilies);
+  EXPECT_EQ(nlohmann::json::parse(protocolDescription(builtin)).at("gait"), "built-in");
+  CollectionProtocol steps = builtin;
+  steps.gait = GaitParams{};
+  steps.gait->pitch_follows_footholds = 1.0;
+  steps.gait_name = "fnv1a64:0123456789abcdef";
+  EXPECT_NO_THROW(steps.validate());
+  EXPECT_EQ(nlohmann::json::parse(protocolDescription(steps)).at("gait"),
+            "fnv1a64:0123456789abcdef");
+  EXPECT_DOUBLE_EQ(SampleCollector(steps).trialSetup(0).gait.pitch_follows_footholds, 1.0);
+  EXPECT_DOUBLE_EQ(SampleCollector(builtin).trialSetup(0).gait.pitch_follows_footholds, 0.0);
+  // Unnamed, it could not be told from another gait; out of range, it is no gait.
+  CollectionProtocol unnamed = steps;
+  unnamed.gait_name.clear();
+  EXPECT_THROW(unnamed.validate(), InputError);
+  unnamed.gait_name = "built-in";
+  EXPECT_THROW(unnamed.validate(), InputError);
+  CollectionProtocol bad = steps;
+  bad.gait->pitch_follows_footholds = 2.0;
+  EXPECT_THROW(bad.validate(), InputError);
 }
 
 }  // namespace

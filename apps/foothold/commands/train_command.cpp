@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -14,8 +15,11 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "foothold/control/gait_params.hpp"
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/core/fnv1a.hpp"
+#include "foothold/core/text_file.hpp"
 #include "foothold/experiments/model_training.hpp"
 #include "foothold/terrain/terrain_family.hpp"
 
@@ -30,6 +34,7 @@ struct TrainOptions {
   bool quick = false;
   std::size_t family_trials = 0;
   std::string families;
+  std::string gait;  ///< empty: the built-in gait
   int policy_rounds = 0;
   int k_walks = 5;
   std::string k_candidates;  ///< empty: the library's default
@@ -72,6 +77,7 @@ std::string commandLine(const TrainOptions& o) {
   if (o.quick) line += " --quick";
   if (o.family_trials > 0) line += fmt::format(" --family-trials {}", o.family_trials);
   if (!o.families.empty()) line += " --families " + o.families;
+  if (!o.gait.empty()) line += " --gait " + o.gait;
   if (o.policy_rounds > 0) line += fmt::format(" --policy-rounds {}", o.policy_rounds);
   if (o.k_walks != 5) line += fmt::format(" --k-walks {}", o.k_walks);
   if (!o.k_candidates.empty()) line += " --k-candidates " + o.k_candidates;
@@ -102,6 +108,15 @@ void runTrain(const TrainOptions& o) {
       options.families.push_back(parseTerrainFamily(name));
   }
   if (!o.inputs.empty()) options.inputs = splitList(o.inputs, "--inputs");
+  if (!o.gait.empty()) {
+    // Named by its text's digest: a collection walked with another gait is
+    // collected anew, not reused.
+    const std::string text = readTextFile(o.gait, "gait file");
+    options.gait = parseGaitParams(text, std::filesystem::path(o.gait).filename().string());
+    Fnv1a64 hash;
+    hash.add(text);
+    options.gait_name = fmt::format("fnv1a64:{:016x}", hash.value());
+  }
   options.policy_rounds = o.policy_rounds;
   options.k_walks = o.k_walks;
   if (!o.k_candidates.empty()) {
@@ -182,6 +197,9 @@ void addTrainCommand(CLI::App& app) {
                   "walking compares on (default: all of " +
                       terrainFamilyNames() +
                       "); leave one out to benchmark the model on terrain it never saw.");
+  sub->add_option("--gait", options->gait,
+                  "Gait YAML file every collection walk and the walks that choose k use "
+                  "(default: configs/gait.yaml values), e.g. configs/gait-follow-steps.yaml.");
   sub->add_option("--policy-rounds", options->policy_rounds,
                   "Rounds of on-policy collection: each walks the families collection again "
                   "with the model just fitted choosing the footholds, then fits again on "

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "foothold/control/gait_params.hpp"
 #include "foothold/harness/collection_protocol.hpp"
 #include "foothold/learning/shared_variance.hpp"
 #include "foothold/learning/slip_model.hpp"
@@ -54,6 +55,12 @@ struct ModelTrainingOptions {
   /// can then be benchmarked on it, as on terrain nobody trained for
   /// (docs/learning.md, "Families held out"). Non-empty, no repeats.
   std::vector<TerrainFamily> families{kAllTerrainFamilies.begin(), kAllTerrainFamilies.end()};
+  /// The gait of every collection walk and of the walks that choose k
+  /// (nullopt: the built-in default), so that a model learns the slip of the
+  /// body control it will walk with; `gait_name` names it in the
+  /// collections' descriptions (CollectionProtocol::gait_name).
+  std::optional<GaitParams> gait;
+  std::string gait_name;
   /// Rounds of on-policy collection after the first fit: in round r the
   /// model of round r − 1 chooses the footholds of a families collection of
   /// seed + r (the same number of trials), and the model is fitted again on

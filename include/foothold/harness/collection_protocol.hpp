@@ -35,10 +35,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "foothold/control/gait_params.hpp"
 #include "foothold/learning/slip_model.hpp"
 #include "foothold/selection/baseline_planners.hpp"
 #include "foothold/terrain/ground_primitive.hpp"
@@ -140,6 +142,11 @@ struct CollectionProtocol {
   /// measured and a model trained again on them learns where it was wrong
   /// (`foothold train --policy-rounds`); nullptr: the random planner.
   std::shared_ptr<const SlipModel> policy;
+  /// The gait every walk uses (nullopt: the built-in default), and the name
+  /// the description gives it (the digest of its file's text, say), so that a
+  /// collection walked with another gait is never taken for this one.
+  std::optional<GaitParams> gait;
+  std::string gait_name;
 
   /// Trials the protocol runs (resolves trials = 0).
   [[nodiscard]] std::size_t trialCount() const noexcept;
