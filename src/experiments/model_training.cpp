@@ -213,7 +213,7 @@ std::string fileDigest(const std::vector<std::filesystem::path>& files) {
       hash.add(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
     }
   }
-  return fmt::format("fnv1a64:{:016x}", hash.value());
+  return hash.digest();
 }
 
 SampleSet poolTrainingSamples(const std::vector<std::filesystem::path>& files,

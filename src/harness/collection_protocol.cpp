@@ -1,8 +1,6 @@
 #include "foothold/harness/collection_protocol.hpp"
 
-#include <cinttypes>
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -186,9 +184,8 @@ std::string protocolDescription(const CollectionProtocol& protocol) {
     // The model by the digest of its file text: another model, other samples.
     Fnv1a64 hash;
     hash.add(protocol.policy->toJson());
-    char digest[32];
-    std::snprintf(digest, sizeof digest, "fnv1a64:%016" PRIx64, hash.value());
-    j["planner"] = {{"kind", "learned"}, {"window", protocol.planner.window}, {"model", digest}};
+    j["planner"] = {
+        {"kind", "learned"}, {"window", protocol.planner.window}, {"model", hash.digest()}};
   }
   // The robot and simulator are the built-in defaults; the gait may not be.
   j["robot"] = "built-in";

@@ -115,7 +115,7 @@ void runTrain(const TrainOptions& o) {
     options.gait = parseGaitParams(text, std::filesystem::path(o.gait).filename().string());
     Fnv1a64 hash;
     hash.add(text);
-    options.gait_name = fmt::format("fnv1a64:{:016x}", hash.value());
+    options.gait_name = hash.digest();
   }
   options.policy_rounds = o.policy_rounds;
   options.k_walks = o.k_walks;

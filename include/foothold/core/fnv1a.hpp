@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace foothold {
@@ -19,6 +20,15 @@ class Fnv1a64 {
     }
   }
   [[nodiscard]] constexpr std::uint64_t value() const noexcept { return hash_; }
+  /// "fnv1a64:" and the hash in 16 lower-case hex digits: how foothold's
+  /// files name a digest (a model's training data, a collection's gait).
+  [[nodiscard]] std::string digest() const {
+    std::string text = "fnv1a64:0000000000000000";
+    std::uint64_t v = hash_;
+    for (std::size_t i = text.size(); v != 0; v >>= 4U)
+      text[--i] = "0123456789abcdef"[v & 0xFU];
+    return text;
+  }
 
  private:
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;
