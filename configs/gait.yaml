@@ -27,6 +27,7 @@ trunk_terrain_clearance: 0.03  # > 0: keep the trunk underside this far above th
 trunk_support_clearance: 0.015  # > 0: no foothold so low that the six footholds' mean leaves the trunk, at its largest clearance, less than this over the mapped terrain under it [m], [0, 0.1]; 0 = off
 foot_support_radius: 0.022   # a foothold needs no mapped cell within this radius higher or lower by more than foot_support_drop [m], [0, 0.1]; 0 = off
 foot_support_drop: 0.015     # [m], (0, 1]
+unachievable_fallback: nominal  # no foothold passes at any clearance: nominal (the foothold of the flat-ground gait) or relaxed (the planner's choice without the support tests)
 height_rate: 0.05            # largest speed of the commanded trunk height [m/s], (0, 1]
 height_search_step: 0.01     # trunk-height step when no foothold is acceptable [m], (0, 0.05]
 levelling_gain: 2.0          # integral gain of roll/pitch levelling [1/s], [0, 50]; 0 = off

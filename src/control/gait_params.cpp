@@ -37,6 +37,16 @@ FootholdTiming parseFootholdTiming(std::string_view text) {
                    "' is not one of end-of-swing, before-swing");
 }
 
+std::string_view toString(UnachievableFallback fallback) noexcept {
+  return fallback == UnachievableFallback::kNominal ? "nominal" : "relaxed";
+}
+
+UnachievableFallback parseUnachievableFallback(std::string_view text) {
+  if (text == "nominal") return UnachievableFallback::kNominal;
+  if (text == "relaxed") return UnachievableFallback::kRelaxed;
+  throw InputError("fallback '" + std::string(text) + "' is not one of nominal, relaxed");
+}
+
 void GaitParams::validate() const {
   requireRange(step_length, 0.0, 0.1, true, "step_length");
   requireRange(lateral_step_length, 0.0, 0.1, true, "lateral_step_length");
@@ -96,6 +106,7 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
   root.read("trunk_support_clearance", p.trunk_support_clearance);
   root.read("foot_support_radius", p.foot_support_radius);
   root.read("foot_support_drop", p.foot_support_drop);
+  root.readEnum("unachievable_fallback", p.unachievable_fallback, parseUnachievableFallback);
   root.read("height_rate", p.height_rate);
   root.read("height_search_step", p.height_search_step);
 

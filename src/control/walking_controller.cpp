@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -387,14 +388,27 @@ double WalkingController::highestTerrainWithin(const Eigen::Vector2d& xy, double
   return highest;
 }
 
-void WalkingController::chooseFootholds(const std::array<int, 3>& group) {
+FootholdRequest WalkingController::footholdRequest(int l, double h) const {
   // Trunk poses at touch-down (end of this half-cycle) and at lift-off (end
   // of the coming stance) for a trunk clearance h.
   const HalfCycle& cycle = cycles_[static_cast<std::size_t>(half_cycle_)];
   const Eigen::Vector2d lift_xy =
       end_xy_ + rotate(end_yaw_, Eigen::Vector2d(cycle.next.dx, cycle.next.dy));
   const double lift_yaw = end_yaw_ + cycle.next.dyaw;
-  const double support = supportHeight();
+  const Leg& leg = legs_[static_cast<std::size_t>(l)];
+  FootholdRequest r;
+  r.leg = l;
+  r.nominal_xy = leg.nominal_xy;
+  r.touchdown_direction = leg.direction;
+  const double z = supportHeight() + model_->trunkOriginHeight(h);
+  r.trunk_at_touchdown = poseAt(end_xy_, end_yaw_, z);
+  r.trunk_at_lift_off = poseAt(lift_xy, lift_yaw, z);
+  r.wall_radius = gait_.foot_support_radius;
+  r.support_drop = gait_.foot_support_drop;
+  return r;
+}
+
+void WalkingController::chooseFootholds(const std::array<int, 3>& group) {
   // The body-clearance bound (trunk_support_clearance): the six footholds'
   // mean must stay at or above support_min. The three stance feet keep their
   // footholds (the ring slots the swing legs do not overwrite); the swing legs
@@ -422,17 +436,6 @@ void WalkingController::chooseFootholds(const std::array<int, 3>& group) {
     }
     return kLegCount * support_min - others;
   };
-  auto requestFor = [&](int l, double h) {
-    const Leg& leg = legs_[static_cast<std::size_t>(l)];
-    FootholdRequest r;
-    r.leg = l;
-    r.nominal_xy = leg.nominal_xy;
-    r.touchdown_direction = leg.direction;
-    const double z = support + model_->trunkOriginHeight(h);
-    r.trunk_at_touchdown = poseAt(end_xy_, end_yaw_, z);
-    r.trunk_at_lift_off = poseAt(lift_xy, lift_yaw, z);
-    return r;
-  };
 
   // Candidate clearances: the present one, then alternately higher and
   // lower by growing multiples of the search step, within the model's range.
@@ -455,13 +458,12 @@ void WalkingController::chooseFootholds(const std::array<int, 3>& group) {
         std::array<ProvidedFoothold, 3> answers{};
         bool all = true;
         for (std::size_t i = 0; i < 3; ++i) {
-          FootholdRequest request = requestFor(group[i], h);
+          // Only the edge disc shrinks: a wall, or the sides of a gap or pit
+          // (whose floor a small disc would accept), always counts at full
+          // size (footholdRequest's wall_radius).
+          FootholdRequest request = footholdRequest(group[i], h);
           request.lowest_height = lowestFor(i, answers);
           request.support_radius = radius;
-          // Only the edge disc shrinks: a wall, or the sides of a gap or pit
-          // (whose floor a small disc would accept), always counts at full size.
-          request.wall_radius = gait_.foot_support_radius;
-          request.support_drop = gait_.foot_support_drop;
           answers[i] = source_->choose(request);
           all = all && answers[i].found;
         }
@@ -494,6 +496,15 @@ void WalkingController::chooseFootholds(const std::array<int, 3>& group) {
       const double expected = leg.choice.position.z();
       leg.choice = first[i];
       leg.choice.position = Eigen::Vector3d(leg.nominal_xy.x(), leg.nominal_xy.y(), expected);
+      if (gait_.unachievable_fallback == UnachievableFallback::kRelaxed) {
+        // The planner still knows more than the nominal foothold with a
+        // guessed height: on rocks that guess puts the foot on a flank.
+        FootholdRequest relaxed = footholdRequest(group[i], trunk_height_);
+        relaxed.wall_radius = 0.0;
+        relaxed.support_drop = std::numeric_limits<double>::infinity();
+        const ProvidedFoothold answer = source_->choose(relaxed);
+        if (answer.found) leg.choice = answer;
+      }
       leg.achievable = false;
       ++steps_not_achievable_;
     }

@@ -38,6 +38,8 @@ TEST(GaitParamsTest, ShippedConfigHoldsTheDefaults) {
   EXPECT_DOUBLE_EQ(p.trunk_support_clearance, d.trunk_support_clearance);
   EXPECT_DOUBLE_EQ(p.foot_support_radius, d.foot_support_radius);
   EXPECT_DOUBLE_EQ(p.foot_support_drop, d.foot_support_drop);
+  EXPECT_EQ(p.unachievable_fallback, d.unachievable_fallback);
+  EXPECT_EQ(d.unachievable_fallback, UnachievableFallback::kNominal);
   EXPECT_DOUBLE_EQ(p.height_rate, d.height_rate);
   EXPECT_DOUBLE_EQ(p.height_search_step, d.height_search_step);
   EXPECT_DOUBLE_EQ(p.levelling_gain, d.levelling_gain);
@@ -64,7 +66,8 @@ TEST(GaitParamsTest, ParsesValuesAndConvertsDegrees) {
   const GaitParams p = parseGaitParams(
       "step_length: 0.05\nturn_step_deg: 10\ntrunk_height: 0.05\nselect_at: before-swing\n"
       "swing_end_radius: 0\npitch_follows_footholds: 0.5\npitch_steps_only: true\n"
-      "pitch_dead_band_deg: 4\n");
+      "pitch_dead_band_deg: 4\nunachievable_fallback: relaxed\n");
+  EXPECT_EQ(p.unachievable_fallback, UnachievableFallback::kRelaxed);
   EXPECT_DOUBLE_EQ(p.pitch_follows_footholds, 0.5);
   EXPECT_TRUE(p.pitch_steps_only);
   EXPECT_NEAR(p.pitch_dead_band, 4.0 * std::numbers::pi / 180.0, 1e-15);
@@ -101,6 +104,7 @@ TEST(GaitParamsTest, RejectsBadInputNamingTheKey) {
   expectError("pitch_dead_band_deg: 50\n", "pitch_dead_band_deg");
   expectError("pitch_dead_band_deg: -1\n", "pitch_dead_band_deg");
   expectError("pitch_steps_only: sometimes\n", "pitch_steps_only");
+  expectError("unachievable_fallback: random\n", "unachievable_fallback");
   expectError("[1, 2]\n", "mapping");
   expectError("step_length: [0.1]\n", "step_length");
 }
@@ -111,6 +115,14 @@ TEST(GaitParamsTest, FootholdTimingNames) {
   EXPECT_EQ(parseFootholdTiming(toString(FootholdTiming::kBeforeSwing)),
             FootholdTiming::kBeforeSwing);
   EXPECT_THROW((void)parseFootholdTiming("end"), InputError);
+}
+
+TEST(GaitParamsTest, UnachievableFallbackNames) {
+  for (UnachievableFallback f : {UnachievableFallback::kNominal, UnachievableFallback::kRelaxed}) {
+    EXPECT_EQ(parseUnachievableFallback(toString(f)), f);
+  }
+  EXPECT_EQ(toString(UnachievableFallback::kRelaxed), "relaxed");
+  EXPECT_THROW((void)parseUnachievableFallback("Nominal"), InputError);
 }
 
 }  // namespace

@@ -266,6 +266,46 @@ TEST(WalkingControllerTest, NoAcceptableFootholdIsReportedAndTheNominalOneUsed) 
   EXPECT_GT(source.requests.size(), static_cast<std::size_t>(3 * touchdowns));
 }
 
+TEST(WalkingControllerTest, ARelaxedFallbackTakesThePlannersChoiceWithoutTheSupportTests) {
+  const HexapodModel model;
+  std::array<std::vector<Eigen::Vector3d>, 2> targets;
+  for (UnachievableFallback fallback :
+       {UnachievableFallback::kNominal, UnachievableFallback::kRelaxed}) {
+    GaitParams gait;
+    gait.unachievable_fallback = fallback;
+    TestSource source(model, flatGround());
+    // Nothing passes the support tests; without them the source answers
+    // 1 cm ahead of the nominal foothold.
+    source.accept = [](const FootholdRequest& r) {
+      return r.support_radius == 0.0 && r.wall_radius == 0.0 && std::isinf(r.support_drop) &&
+             std::isinf(r.lowest_height);
+    };
+    source.offset = Eigen::Vector3d(0.01, 0.0, 0.0);
+    const WalkLog log = walk(model, gait, forward(0.08, gait), source, flatGround());
+    ASSERT_TRUE(log.finished);
+    const bool relaxed = fallback == UnachievableFallback::kRelaxed;
+    int touchdowns = 0;
+    for (const GaitEvent& e : log.events) {
+      if (e.kind != GaitEvent::Kind::kTouchDown) continue;
+      ++touchdowns;
+      EXPECT_FALSE(e.achievable);  // still counted as not achievable
+      EXPECT_EQ(e.foothold.found, relaxed);
+      // The foot goes where the fallback says.
+      EXPECT_NEAR(e.target.x(), e.foothold.position.x(), 1e-9);
+      EXPECT_NEAR(e.target.y(), e.foothold.position.y(), 1e-9);
+      targets[relaxed ? 1 : 0].push_back(e.target);
+    }
+    EXPECT_GT(touchdowns, 0);
+    EXPECT_EQ(log.controller->stepsNotAchievable(), touchdowns);
+  }
+  // The same steps, each foot 1 cm ahead of the nominal foothold.
+  ASSERT_EQ(targets[0].size(), targets[1].size());
+  for (std::size_t k = 0; k < targets[0].size(); ++k) {
+    EXPECT_NEAR(targets[1][k].x() - targets[0][k].x(), 0.01, 1e-9) << k;
+    EXPECT_NEAR(targets[1][k].y(), targets[0][k].y(), 1e-9) << k;
+  }
+}
+
 TEST(WalkingControllerTest, RaisesTheTrunkWhenOnlyAHigherTrunkFindsFootholds) {
   const HexapodModel model;
   const GaitParams gait;

@@ -32,6 +32,23 @@ enum class FootholdTiming {
 /// Parses "end-of-swing" / "before-swing"; InputError naming the text otherwise.
 [[nodiscard]] FootholdTiming parseFootholdTiming(std::string_view text);
 
+/// Where a swing foot goes when no foothold passes every test at any trunk
+/// clearance (a step "not achievable").
+enum class UnachievableFallback {
+  /// The nominal foothold, at the height its leg expected (the default).
+  kNominal,
+  /// The planner's choice at the present clearance with the support tests
+  /// off (foot support and the trunk-support bound; reachability still
+  /// holds),
+  /// and the nominal foothold only when even that finds nothing.
+  kRelaxed,
+};
+
+/// "nominal" / "relaxed".
+[[nodiscard]] std::string_view toString(UnachievableFallback fallback) noexcept;
+/// Parses "nominal" / "relaxed"; InputError naming the text otherwise.
+[[nodiscard]] UnachievableFallback parseUnachievableFallback(std::string_view text);
+
 /// Tripod gait, swing trajectory, foothold search and body control.
 struct GaitParams {
   /// Trunk advance per half-cycle (one tripod's stance) walking forward or back [m], (0, 0.1].
@@ -113,6 +130,8 @@ struct GaitParams {
   /// it [m], radius [0, 0.1] (0 = off), drop (0, 1].
   double foot_support_radius = 0.022;
   double foot_support_drop = 0.015;
+  /// Where a foot goes when its step is not achievable.
+  UnachievableFallback unachievable_fallback = UnachievableFallback::kNominal;
   /// Largest speed of the commanded trunk height [m/s], (0, 1].
   double height_rate = 0.05;
   /// Step of the trunk-height search when no foothold is acceptable [m], (0, 0.05].
