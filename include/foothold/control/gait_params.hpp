@@ -39,8 +39,7 @@ enum class UnachievableFallback {
   kNominal,
   /// The planner's choice at the present clearance with the support tests
   /// off (foot support and the trunk-support bound; reachability still
-  /// holds),
-  /// and the nominal foothold only when even that finds nothing.
+  /// holds), and the nominal foothold only when even that finds nothing.
   kRelaxed,
 };
 

@@ -176,8 +176,9 @@ class WalkingController {
   // leg_ground_pitches_[l] for leg l's foothold just recorded.
   void recordGroundPitch(int leg);
   void chooseFootholds(const std::array<int, 3>& legs);
-  // A foothold request for `leg` with the trunk at `trunk_height`, the
-  // support tests of the gait set (but the edge disc and the lowest height).
+  // A foothold request for `leg` with the trunk at `trunk_height`: the trunk
+  // poses, the gait's wall disc and support drop; the caller sets the edge
+  // disc and the lowest height.
   [[nodiscard]] FootholdRequest footholdRequest(int leg, double trunk_height) const;
   void planApproach(Leg& leg, const Eigen::Vector3d& foothold) const;
   [[nodiscard]] double terrainUnderTrunk(const Eigen::Vector2d& xy, double yaw) const;
