@@ -64,6 +64,8 @@ void GaitParams::validate() const {
   requireRange(adjust_clearance, 0.0, 0.05, false, "adjust_clearance");
   requireRange(swing_margin, 0.0, 0.1, false, "swing_margin");
   requireRange(swing_end_radius, 0.0, 0.05, false, "swing_end_radius");
+  requireRange(swing_reflex_lift, 0.0, 0.05, false, "swing_reflex_lift");
+  requireRange(swing_reflex_speed, 0.0, 1.0, true, "swing_reflex_speed");
   requireRange(trunk_terrain_clearance, 0.0, 0.1, false, "trunk_terrain_clearance");
   requireRange(trunk_support_clearance, 0.0, 0.1, false, "trunk_support_clearance");
   requireRange(foot_support_radius, 0.0, 0.1, false, "foot_support_radius");
@@ -100,6 +102,8 @@ GaitParams parseGaitParams(std::string_view yaml_text, std::string_view source) 
   root.read("swing_margin", p.swing_margin);
   root.read("swing_over_mapped_terrain", p.swing_over_mapped_terrain);
   root.read("swing_end_radius", p.swing_end_radius);
+  root.read("swing_reflex_lift", p.swing_reflex_lift);
+  root.read("swing_reflex_speed", p.swing_reflex_speed);
   root.readEnum("select_at", p.select_at, parseFootholdTiming);
 
   root.read("trunk_terrain_clearance", p.trunk_terrain_clearance);

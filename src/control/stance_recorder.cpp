@@ -48,6 +48,7 @@ void StanceRecorder::handleEvents(std::span<const GaitEvent> events, const FootC
       record.achievable = event.achievable;
       record.ground_contact = event.ground_contact;
       record.target = event.target;
+      record.nominal_xy = event.nominal_xy;
       track(record, contacts, dt);
       open_[l] = record;
     }

@@ -226,7 +226,9 @@ const RobotCommand& WalkingController::update(const RobotSensors& sensors) {
       yaw_ = start_yaw_ + s * cycle.motion.dyaw;
       for (int l : kTripodGroups[static_cast<std::size_t>(cycle.swing_group)]) {
         Leg& leg = legs_[static_cast<std::size_t>(l)];
-        leg.target = swingPoint(leg.from, leg.to, leg.apex, tau);
+        updateSwingReflex(leg, sensors.foot_contact[static_cast<std::size_t>(l)], dt);
+        leg.target = swingPoint(leg.from, leg.to, leg.apex, tau) +
+                     Eigen::Vector3d(0.0, 0.0, leg.reflex_lift);
       }
       if (tau >= 1.0) endTransfer(sensors);
       break;
@@ -288,6 +290,8 @@ void WalkingController::beginHalfCycle(const RobotSensors& sensors) {
       events_.push_back(event);
     }
     leg.phase = LegPhase::kSwing;
+    leg.airborne = false;
+    leg.reflex_lift = 0.0;
     leg.searched = false;
     leg.achievable = true;
     leg.choice = ProvidedFoothold{};
@@ -339,6 +343,18 @@ void WalkingController::beginHalfCycle(const RobotSensors& sensors) {
   }
   stage_ = Stage::kTransfer;
   stage_start_ = t;
+}
+
+void WalkingController::updateSwingReflex(Leg& leg, bool contact, double dt) const {
+  if (gait_.swing_reflex_lift <= 0.0) return;
+  if (!contact) {
+    leg.airborne = true;
+    return;
+  }
+  // Contact before the foot first left the ground is its lift-off.
+  if (!leg.airborne) return;
+  leg.reflex_lift =
+      std::min(gait_.swing_reflex_lift, leg.reflex_lift + gait_.swing_reflex_speed * dt);
 }
 
 void WalkingController::planApproach(Leg& leg, const Eigen::Vector3d& foothold) const {
@@ -521,7 +537,7 @@ void WalkingController::endTransfer(const RobotSensors& sensors) {
   const double radius = model_->leg().foot.radius;
   for (int l : group) {
     Leg& leg = legs_[static_cast<std::size_t>(l)];
-    const Eigen::Vector3d approach_start = leg.to;
+    const Eigen::Vector3d approach_start = leg.to + Eigen::Vector3d(0.0, 0.0, leg.reflex_lift);
     planApproach(leg, leg.choice.position);
     const Eigen::Vector3d approach = leg.centre - leg.direction * gait_.approach_distance;
     if ((approach - approach_start).norm() > kSameFoothold) {
@@ -621,6 +637,7 @@ void WalkingController::touchDown(int l, const RobotSensors& sensors, bool conta
   event.time = sensors.time;
   event.foothold = leg.choice;
   event.target = leg.centre - Eigen::Vector3d(0.0, 0.0, model_->leg().foot.radius);
+  event.nominal_xy = leg.nominal_xy;
   event.achievable = leg.achievable;
   event.ground_contact = contact;
   events_.push_back(event);

@@ -33,6 +33,8 @@ TEST(GaitParamsTest, ShippedConfigHoldsTheDefaults) {
   EXPECT_DOUBLE_EQ(p.swing_margin, d.swing_margin);
   EXPECT_EQ(p.swing_over_mapped_terrain, d.swing_over_mapped_terrain);
   EXPECT_DOUBLE_EQ(p.swing_end_radius, d.swing_end_radius);
+  EXPECT_DOUBLE_EQ(p.swing_reflex_lift, d.swing_reflex_lift);
+  EXPECT_DOUBLE_EQ(p.swing_reflex_speed, d.swing_reflex_speed);
   EXPECT_EQ(p.select_at, d.select_at);
   EXPECT_DOUBLE_EQ(p.trunk_terrain_clearance, d.trunk_terrain_clearance);
   EXPECT_DOUBLE_EQ(p.trunk_support_clearance, d.trunk_support_clearance);
@@ -99,6 +101,8 @@ TEST(GaitParamsTest, RejectsBadInputNamingTheKey) {
   expectError("select_at: sometime\n", "select_at");
   expectError("swing_end_radius: 0.06\n", "swing_end_radius");
   expectError("swing_end_radius: -0.001\n", "swing_end_radius");
+  expectError("swing_reflex_lift: 0.06\n", "swing_reflex_lift");
+  expectError("swing_reflex_speed: 0\n", "swing_reflex_speed");
   expectError("pitch_follows_footholds: 1.5\n", "pitch_follows_footholds");
   expectError("pitch_follows_footholds: -0.1\n", "pitch_follows_footholds");
   expectError("pitch_dead_band_deg: 50\n", "pitch_dead_band_deg");

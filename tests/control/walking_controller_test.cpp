@@ -440,6 +440,65 @@ TEST(WalkingControllerTest, EndOfSwingEndsAboveTheMappedTerrainAroundItsEnd) {
   EXPECT_LT(lowestSwingEndClearance(gait, radius), -0.02);
 }
 
+// The highest foot of any swing, and the foot positions of every step.
+struct SwingTrace {
+  double highest_swing_foot = -1.0;  // [m]
+  int struck_steps = 0;  // control steps a swing foot touched the ground after leaving it
+  std::vector<Eigen::Vector3d> feet;
+};
+
+SwingTrace traceSwings(const GaitParams& gait, const Ground& ground) {
+  const HexapodModel model;
+  TestSource source(model, ground);  // believes the ground is flat
+  SwingTrace trace;
+  std::array<bool, kLegCount> airborne{};
+  const WalkLog log =
+      walk(model, gait, forward(0.12, gait), source, ground, {},
+           [&](const RobotSensors& s, const WalkingController& c) {
+             for (int l = 0; l < kLegCount; ++l) {
+               const Eigen::Vector3d& foot = s.foot_position[static_cast<std::size_t>(l)];
+               trace.feet.push_back(foot);
+               const auto ls = static_cast<std::size_t>(l);
+               if (c.legPhase(l) != LegPhase::kSwing) {
+                 airborne[ls] = false;
+                 continue;
+               }
+               trace.highest_swing_foot = std::max(trace.highest_swing_foot, foot.z());
+               if (!s.foot_contact[ls]) airborne[ls] = true;
+               if (s.foot_contact[ls] && airborne[ls]) ++trace.struck_steps;
+             }
+           });
+  EXPECT_TRUE(log.finished);
+  return trace;
+}
+
+// A swing foot that strikes terrain the map does not show is lifted, by at
+// most swing_reflex_lift; a walk without a strike is unchanged by the reflex.
+TEST(WalkingControllerTest, TheStumbleReflexLiftsAStrikingSwingFoot) {
+  GaitParams off;
+  GaitParams on;
+  on.swing_reflex_lift = 0.03;
+  const SwingTrace flat_off = traceSwings(off, flatGround());
+  const SwingTrace flat_on = traceSwings(on, flatGround());
+  ASSERT_EQ(flat_on.feet.size(), flat_off.feet.size());
+  for (std::size_t i = 0; i < flat_on.feet.size(); ++i)
+    ASSERT_EQ(flat_on.feet[i], flat_off.feet[i]) << i;
+
+  // An unmapped 3.5 cm kerb across the path just ahead of the front feet:
+  // the mapped swing passes through it (the kinematic robot's feet go
+  // where they are sent), and the reflex lifts the feet that touch it.
+  const Ground kerb = [](const Eigen::Vector2d& xy) {
+    return std::abs(xy.x() - 0.66) < 0.01 ? 0.035 : 0.0;
+  };
+  const SwingTrace kerb_off = traceSwings(off, kerb);
+  const SwingTrace kerb_on = traceSwings(on, kerb);
+  EXPECT_EQ(flat_off.struck_steps, 0);
+  EXPECT_GT(kerb_off.struck_steps, 10);
+  // (Some nominal footholds lie on the kerb: their swings end in it.)
+  EXPECT_LT(kerb_on.struck_steps, 3 * kerb_off.struck_steps / 4);
+  EXPECT_LE(kerb_on.highest_swing_foot, kerb_off.highest_swing_foot + on.swing_reflex_lift + 1e-9);
+}
+
 TEST(WalkingControllerTest, OptionallyKeepsTheTrunkClearOfTheTerrainUnderIt) {
   const HexapodModel model;
   GaitParams gait;

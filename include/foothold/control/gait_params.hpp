@@ -99,6 +99,15 @@ struct GaitParams {
   /// descending foot into the stone beside it before the foothold is chosen
   /// [m], [0, 0.05]; 0 = the paper's end height.
   double swing_end_radius = 0.01;
+  /// A swing foot that touches the terrain after it has left the ground
+  /// (it struck a stone's side or a step's nose that the swing path was
+  /// meant to clear) is lifted at swing_reflex_speed while the contact lasts,
+  /// by at most this much, and stays that much higher for the rest of its
+  /// swing; the move over the chosen foothold then starts from there (not in
+  /// the paper; a stumble reflex) [m], [0, 0.05]; 0 = off.
+  double swing_reflex_lift = 0.0;
+  /// The speed of that lift [m/s], (0, 1].
+  double swing_reflex_speed = 0.2;
   FootholdTiming select_at = FootholdTiming::kEndOfSwing;
 
   /// When > 0, the trunk's underside is also kept at least this far above

@@ -39,6 +39,8 @@ struct StanceRecord {
   bool ground_contact = true;  ///< the swing found the ground (not max reach depth)
   /// Planned foothold (terrain point) [m].
   Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// The nominal foothold the search was centred on [m] (NaN without a search).
+  Eigen::Vector2d nominal_xy = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   /// First and last contact point of the foot in this stance [m] (NaN: never in contact).
   Eigen::Vector3d first_contact =
       Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());

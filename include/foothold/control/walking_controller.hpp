@@ -73,6 +73,8 @@ struct GaitEvent {
   ProvidedFoothold foothold;
   /// Touch-down: where the foot was sent (terrain point) [m].
   Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// Touch-down: the nominal foothold the search was centred on [m].
+  Eigen::Vector2d nominal_xy = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   bool achievable = true;  ///< touch-down: a foothold was found
   /// Touch-down: false when the search reached max_reach_depth without contact.
   bool ground_contact = true;
@@ -156,6 +158,10 @@ class WalkingController {
     Eigen::Vector3d from = Eigen::Vector3d::Zero();
     Eigen::Vector3d to = Eigen::Vector3d::Zero();
     double apex = 0.0;
+    // Swing: the foot has left the ground, and the lift of the stumble
+    // reflex (GaitParams::swing_reflex_lift) so far.
+    bool airborne = false;
+    double reflex_lift = 0.0;
     double move_start = 0.0;
     double move_duration = 1.0;
     // Touch-down plan.
@@ -181,6 +187,8 @@ class WalkingController {
   // disc and the lowest height.
   [[nodiscard]] FootholdRequest footholdRequest(int leg, double trunk_height) const;
   void planApproach(Leg& leg, const Eigen::Vector3d& foothold) const;
+  // The stumble reflex of a swing leg: lifts it while it touches the terrain.
+  void updateSwingReflex(Leg& leg, bool contact, double dt) const;
   [[nodiscard]] double terrainUnderTrunk(const Eigen::Vector2d& xy, double yaw) const;
   [[nodiscard]] double clearanceAlong(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                                       double margin) const;

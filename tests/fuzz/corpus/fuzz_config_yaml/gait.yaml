@@ -21,6 +21,8 @@ adjust_clearance: 0.01       # lift over the terrain during that move [m], [0, 0
 swing_margin: 0.01           # swing clearance over the mapped terrain [m], [0, 0.1]
 swing_over_mapped_terrain: true  # end-of-swing: raise the swing over mapped terrain on its path (true/false)
 swing_end_radius: 0.01       # with it: the swing ends above the mapped terrain within the foot's radius plus this of its end [m], [0, 0.05]; 0 = at the nominal foothold's height
+swing_reflex_lift: 0.0      # > 0: a swing foot that strikes the terrain is lifted by at most this much [m], [0, 0.05]; 0 = off
+swing_reflex_speed: 0.2     # the speed of that lift [m/s], (0, 1]
 select_at: end-of-swing      # end-of-swing (the paper's timing) or before-swing
 
 trunk_terrain_clearance: 0.03  # > 0: keep the trunk underside this far above the mapped terrain under it [m], [0, 0.1]; 0 = off
