@@ -14,6 +14,7 @@
 #include "foothold/core/error.hpp"
 #include "foothold/features/terrain_descriptors.hpp"
 #include "foothold/harness/experiment_seeds.hpp"
+#include "foothold/selection/slip_model_planner.hpp"
 #include "foothold/terrain/terrain_generator.hpp"
 
 namespace foothold {
@@ -59,6 +60,17 @@ std::vector<std::string> walkStanceColumns(std::initializer_list<std::string> te
 std::vector<std::string> withDescriptorColumns(std::vector<std::string> columns) {
   for (std::string_view name : descriptorNames())
     columns.emplace_back(name);
+  return columns;
+}
+
+// The walk strategies' columns: the descriptors, then the nominal foothold
+// the search was centred on and the foothold's height above its cell's
+// (selection/slip_model_planner.hpp).
+std::vector<std::string> withWalkInputColumns(std::vector<std::string> columns) {
+  columns = withDescriptorColumns(std::move(columns));
+  columns.emplace_back("nominal_x");
+  columns.emplace_back("nominal_y");
+  columns.emplace_back(kHeightAboveNominal);
   return columns;
 }
 
@@ -117,6 +129,17 @@ void descriptorFields(std::string& row, const HeightGrid& terrain, const Eigen::
     field(row, v);
 }
 
+// Appends the stance's nominal foothold and the height of the cell under
+// `target` above the cell under it on the walk's terrain (NaN off the map).
+void nominalFields(std::string& row, const HeightGrid& terrain, const StanceRecord& s) {
+  field(row, s.nominal_xy.x());
+  field(row, s.nominal_xy.y());
+  const std::optional<CellIndex> cell = cellContaining(terrain.geometry(), s.target.head<2>());
+  const std::optional<CellIndex> nominal =
+      s.nominal_xy.allFinite() ? cellContaining(terrain.geometry(), s.nominal_xy) : std::nullopt;
+  field(row, cell && nominal ? terrain(*cell) - terrain(*nominal) : kNaN);
+}
+
 WalkSetup baseSetup(const CollectionProtocol& protocol, double distance, std::uint64_t seed) {
   WalkSetup setup;
   setup.path = {PathSegment{PathSegment::Kind::kForward, distance}};
@@ -150,14 +173,14 @@ SampleCollector::SampleCollector(CollectionProtocol protocol) : protocol_(std::m
   protocol_.validate();
   centres_.fill(Eigen::Vector2d::Constant(kNaN));
   if (protocol_.strategy == CollectionStrategy::kRandom) {
-    columns_ = withDescriptorColumns(walkStanceColumns({"terrain_seed", "run_seed"}));
+    columns_ = withWalkInputColumns(walkStanceColumns({"terrain_seed", "run_seed"}));
     return;
   }
   if (protocol_.strategy == CollectionStrategy::kFamilies) {
     std::vector<std::string> columns = walkStanceColumns({"family", "scene_seed", "run_seed"});
     columns.emplace_back("failure");
     columns.emplace_back("measured_slip");
-    columns_ = withDescriptorColumns(std::move(columns));
+    columns_ = withWalkInputColumns(std::move(columns));
     return;
   }
   columns_ = withDescriptorColumns(kPrimitiveColumns);
@@ -305,6 +328,7 @@ TrialSamples SampleCollector::samplesFromFamilyWalk(std::size_t trial, const Wal
     field(row, failure);
     field(row, s.slip);
     descriptorFields(row, setup.terrain, s.target);
+    nominalFields(row, setup.terrain, s);
     out.rows.push_back(std::move(row));
   }
   return out;
@@ -326,6 +350,7 @@ TrialSamples SampleCollector::samplesFromRandomWalk(std::size_t trial, const Wal
     }
     std::string row = walkStanceRow(s, trial, k, {terrain_seed, run_seed}, result.fell);
     descriptorFields(row, setup.terrain, s.target);
+    nominalFields(row, setup.terrain, s);
     out.rows.push_back(std::move(row));
   }
   return out;

@@ -14,9 +14,13 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kCoefficientNames{"K1", "K2", "K3", "K4"};
 
+// The source of kHeightAboveNominal (below every K's).
+constexpr int kHeightSource = -1 - static_cast<int>(kCoefficientNames.size());
+
 // Where input `name` comes from: descriptor d as d, K(k+1) as -1 - k.
 int inputSource(const std::string& name) {
   requireSlipModelInput(name);
+  if (name == kHeightAboveNominal) return kHeightSource;
   const auto& names = descriptorNames();
   for (std::size_t d = 0; d < names.size(); ++d) {
     if (names[d] == name) return static_cast<int>(d);
@@ -25,10 +29,39 @@ int inputSource(const std::string& name) {
   return -1 - static_cast<int>(k - kCoefficientNames.begin());
 }
 
+// The mean of the known heights of window rows r0..r1 and columns c0..c1
+// (inclusive); NaN when none is known.
+double meanKnownHeight(const FeatureWindow& f, int r0, int r1, int c0, int c1) {
+  double sum = 0.0;
+  int count = 0;
+  for (int r = r0; r <= r1; ++r) {
+    for (int c = c0; c <= c1; ++c) {
+      const double z = f.z[static_cast<std::size_t>(r * f.size + c)];
+      if (std::isnan(z)) continue;
+      sum += z;
+      ++count;
+    }
+  }
+  return count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
+}
+
+// The height the window's cells are measured from: the centre cell's (the
+// cell of the nominal foothold), else the known mean of the 3 × 3 around it,
+// else of the window.
+double nominalHeight(const FeatureWindow& f) {
+  const int m = f.size / 2;
+  const double centre = f.z[static_cast<std::size_t>(m * f.size + m)];
+  if (!std::isnan(centre)) return centre;
+  const double near = meanKnownHeight(f, std::max(m - 1, 0), std::min(m + 1, f.size - 1),
+                                      std::max(m - 1, 0), std::min(m + 1, f.size - 1));
+  return std::isnan(near) ? meanKnownHeight(f, 0, f.size - 1, 0, f.size - 1) : near;
+}
+
 }  // namespace
 
 void requireSlipModelInput(std::string_view name) {
   const auto& descriptors = descriptorNames();
+  if (name == kHeightAboveNominal) return;
   if (std::find(kCoefficientNames.begin(), kCoefficientNames.end(), name) !=
           kCoefficientNames.end() ||
       std::find(descriptors.begin(), descriptors.end(), name) != descriptors.end()) {
@@ -37,8 +70,10 @@ void requireSlipModelInput(std::string_view name) {
   std::string valid = "K1, K2, K3, K4";
   for (std::string_view d : descriptors)
     valid += ", " + std::string(d);
+  valid += ", " + std::string(kHeightAboveNominal);
   throw InputError("model input '" + std::string(name) +
-                   "' is neither a terrain descriptor nor K1..K4 (" + valid + ")");
+                   "' is neither a terrain descriptor nor K1..K4 nor " +
+                   std::string(kHeightAboveNominal) + " (" + valid + ")");
 }
 
 SlipModelPlanner::SlipModelPlanner(std::shared_ptr<const SlipModel> model,
@@ -62,6 +97,14 @@ FootholdChoice SlipModelPlanner::choose(const FootholdQuery& query, SelectionWor
   const std::array<const std::vector<double>*, 4> coefficients{&f.k1, &f.k2, &f.k3, &f.k4};
   for (std::size_t i = 0; i < input_sources_.size(); ++i) {
     const int source = input_sources_[i];
+    if (source == kHeightSource) {
+      const double base = nominalHeight(f);
+      height_above_nominal_.resize(n);
+      for (std::size_t c = 0; c < n; ++c)
+        height_above_nominal_[c] = f.z[c] - base;
+      columns_[i] = height_above_nominal_;
+      continue;
+    }
     columns_[i] =
         source >= 0 ? descriptors_.column(static_cast<Descriptor>(source))
                     : std::span<const double>(*coefficients[static_cast<std::size_t>(-1 - source)]);

@@ -10,9 +10,11 @@
 
 #include "foothold/core/csv_table.hpp"
 #include "foothold/core/error.hpp"
+#include "foothold/features/terrain_coefficients.hpp"
 #include "foothold/features/terrain_descriptors.hpp"
 #include "foothold/harness/collection_protocol.hpp"
 #include "foothold/harness/sample_collector.hpp"
+#include "foothold/selection/slip_model_planner.hpp"
 #include "support/collection_test_support.hpp"
 
 namespace foothold {
@@ -95,10 +97,18 @@ TEST(FamilyCollection, RowsCarryDescriptorsAndFailureLabelsAndRepeat) {
   p.seed = 3;
   const SampleCollector collector(p);
   const std::vector<std::string>& columns = collector.columns();
-  ASSERT_GE(columns.size(), kDescriptorCount);
+  // The descriptors, then the nominal foothold and the height above it.
+  constexpr std::size_t kNominalColumns = 3;
+  ASSERT_GE(columns.size(), kDescriptorCount + kNominalColumns);
+  const std::size_t first_descriptor = columns.size() - kNominalColumns - kDescriptorCount;
   for (std::size_t d = 0; d < kDescriptorCount; ++d) {
-    EXPECT_EQ(columns[columns.size() - kDescriptorCount + d], descriptorNames()[d]);
+    EXPECT_EQ(columns[first_descriptor + d], descriptorNames()[d]);
   }
+  const std::size_t nominal_x = columnIndex(columns, "nominal_x");
+  EXPECT_EQ(nominal_x, first_descriptor + kDescriptorCount);
+  EXPECT_EQ(columns[nominal_x + 1], "nominal_y");
+  EXPECT_EQ(columns.back(), kHeightAboveNominal);
+  const std::size_t k4 = columnIndex(columns, "K4");
   const std::size_t slip = columnIndex(columns, "slip");
   const std::size_t failure = columnIndex(columns, "failure");
   const std::size_t measured = columnIndex(columns, "measured_slip");
@@ -126,13 +136,22 @@ TEST(FamilyCollection, RowsCarryDescriptorsAndFailureLabelsAndRepeat) {
       ASSERT_TRUE(cell.has_value());
       const DescriptorVector expected = computeDescriptors(terrain, nullptr, *cell);
       for (std::size_t d = 0; d < kDescriptorCount; ++d) {
-        const std::string& text = f[columns.size() - kDescriptorCount + d];
+        const std::string& text = f[first_descriptor + d];
         if (std::isnan(expected[d])) {
           EXPECT_EQ(text, "nan");
         } else {
           EXPECT_EQ(*parseNumber(text), expected[d]) << descriptorNames()[d];
         }
       }
+      // The nominal foothold is the one the search was centred on: K4 is
+      // the distance to it from the chosen cell's centre (a stance with no
+      // support went to the nominal foothold itself, K4 = 0).
+      const Eigen::Vector2d nominal(*parseNumber(f[nominal_x]), *parseNumber(f[nominal_x + 1]));
+      const auto nominal_cell = cellContaining(terrain.geometry(), nominal);
+      ASSERT_TRUE(nominal_cell.has_value());
+      EXPECT_NEAR(*parseNumber(f[k4]), coefficientK4(terrain.geometry(), *cell, nominal), 1e-12)
+          << row;
+      EXPECT_EQ(*parseNumber(f.back()), terrain(*cell) - terrain(*nominal_cell));
       ++rows;
     }
   }

@@ -55,8 +55,11 @@ TEST_F(SampleCollection, RandomStrategyGivesOneSamplePerSearchedStanceWithItsOri
   std::vector<std::string> expected{
       "trial",    "leg",      "stance",        "terrain_seed",     "run_seed",        "target_x",
       "target_y", "target_z", "slip_distance", "sliding_distance", "intended_motion", "fell"};
-  // Then the terrain descriptors of the cell, in their fixed order.
+  // Then the terrain descriptors of the cell, in their fixed order, the
+  // nominal foothold and the cell's height above the nominal one's.
   for (std::string_view name : descriptorNames())
+    expected.emplace_back(name);
+  for (const char* name : {"nominal_x", "nominal_y", "height_above_nominal"})
     expected.emplace_back(name);
   EXPECT_EQ(set.label_names, expected);
   for (const Sample& sample : set.samples) {

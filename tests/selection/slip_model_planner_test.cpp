@@ -27,6 +27,16 @@ using testing::stepMap;
 constexpr int kEdgeCol = 30;
 const Eigen::Vector2d kOnTheEdge(kEdgeCol* kResolution, 30 * kResolution);
 
+// A linear model of `data` with no penalty and no clamp (exact on exact data).
+std::shared_ptr<const SlipModel> exactLinearModel(const SlipDataset& data) {
+  SlipModelOptions options;
+  options.basis = SlipBasisKind::kPolynomial;
+  options.degree = 1;
+  options.ridge_lambda = 0.0;
+  options.clamp = false;
+  return std::make_shared<const SlipModel>(SlipModel::fit(data, options));
+}
+
 // slip = 0.05 + 4·drop_r30mm + 2·k2_5x5, fitted exactly by a linear model
 // (no penalty, no clamp) from a grid of input values.
 std::shared_ptr<const SlipModel> dropPenaltyModel() {
@@ -42,12 +52,7 @@ std::shared_ptr<const SlipModel> dropPenaltyModel() {
       data.source_rows.push_back(data.slip.size() - 1);
     }
   }
-  SlipModelOptions options;
-  options.basis = SlipBasisKind::kPolynomial;
-  options.degree = 1;
-  options.ridge_lambda = 0.0;
-  options.clamp = false;
-  return std::make_shared<const SlipModel>(SlipModel::fit(data, options));
+  return exactLinearModel(data);
 }
 
 // The model's Q over the window by brute force, one cell at a time, equals
@@ -168,11 +173,64 @@ TEST(SlipModelPlanner, RefusesAnInputItCannotCompute) {
   EXPECT_THROW(SlipModelPlanner{nullptr}, InputError);
 }
 
+// slip = 0.1 + 2·height_above_nominal, fitted exactly.
+std::shared_ptr<const SlipModel> heightPenaltyModel() {
+  SlipDataset data;
+  data.input_names = {std::string(kHeightAboveNominal)};
+  for (int a = -10; a <= 10; ++a) {
+    data.inputs.push_back(0.005 * a);
+    data.slip.push_back(0.1 + 2.0 * 0.005 * a);
+    data.source_rows.push_back(data.slip.size() - 1);
+  }
+  return exactLinearModel(data);
+}
+
+// The height above the nominal foothold is each cell's height minus the
+// centre cell's; with the centre unknown, minus the mean of the known cells
+// of the 3 × 3 around it.
+TEST(SlipModelPlanner, HeightAboveNominalIsMeasuredFromTheCentreCell) {
+  HeightGrid map = stepMap(kEdgeCol, 0.03);
+  for (int r = 0; r < map.rows(); ++r) {
+    for (int c = 0; c < map.cols(); ++c)
+      map(r, c) += 1e-3 * r;
+  }
+  SlipModelPlanner selector(heightPenaltyModel());
+  SelectionWorkspace ws;
+  const LearnedPlannerParams params;
+  const auto check = [&](double base) {
+    for (int i = 0; i < static_cast<int>(ws.q.size()); ++i) {
+      const double z = ws.features.z[static_cast<std::size_t>(i)];
+      if (std::isnan(z)) continue;
+      const double q =
+          0.1 + 2.0 * (z - base) + params.k * ws.features.k4[static_cast<std::size_t>(i)];
+      EXPECT_NEAR(ws.q[static_cast<std::size_t>(i)], q, 1e-12) << i;
+    }
+  };
+  FootholdChoice choice = selector.choose({.map = map, .nominal_xy = kOnTheEdge}, ws);
+  ASSERT_TRUE(choice.found);
+  const CellIndex centre = ws.features.mapCell(7, 7);
+  check(map(centre));
+  // The model prefers lower cells: the choice is below the step.
+  EXPECT_LT(choice.cell.col, kEdgeCol);
+
+  double sum = 0.0;
+  for (int dr = -1; dr <= 1; ++dr) {
+    for (int dc = -1; dc <= 1; ++dc) {
+      if (dr != 0 || dc != 0) sum += map(centre.row + dr, centre.col + dc);
+    }
+  }
+  map(centre) = std::numeric_limits<double>::quiet_NaN();
+  choice = selector.choose({.map = map, .nominal_xy = kOnTheEdge}, ws);
+  ASSERT_TRUE(choice.found);
+  check(sum / 8.0);
+}
+
 TEST(SlipModelPlanner, InputNamesAreTheDescriptorsAndTheCoefficients) {
   for (std::string_view name : descriptorNames())
     EXPECT_NO_THROW(requireSlipModelInput(name)) << name;
   for (std::string_view name : {"K1", "K2", "K3", "K4"})
     EXPECT_NO_THROW(requireSlipModelInput(name)) << name;
+  EXPECT_NO_THROW(requireSlipModelInput(kHeightAboveNominal));
   for (std::string_view name : {"", "K5", "k1", "slope ", "wetness"})
     EXPECT_THROW(requireSlipModelInput(name), InputError) << name;
 }

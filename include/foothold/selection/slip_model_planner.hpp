@@ -5,8 +5,9 @@
 // the 3 × 3 cells around a candidate. This one predicts it with a SlipModel
 // (learning/slip_model.hpp) over any of the terrain descriptors
 // (features/terrain_descriptors.hpp: roughness at three scales, drops and
-// rises near the foot, plane slope and residual, edge distance) and K1..K4,
-// so that it can see an edge or a gap a few centimetres away. The rest is
+// rises near the foot, plane slope and residual, edge distance), K1..K4 and
+// the cell's height above the nominal foothold's, so that it can see an edge
+// or a gap a few centimetres away. The rest is
 // the paper's rule: Q = P + k·K4 over the W × W window around the nominal
 // foothold, the least Q among acceptable cells, and the same exclusions
 // (unknown, low certainty, inferred, Q above q_max, unreachable). A model
@@ -25,9 +26,17 @@
 
 namespace foothold {
 
+/// The input name of a cell's height above the nominal foothold's [m]: the
+/// map height of the cell minus that of the cell holding the nominal
+/// foothold (the window's centre). Where the centre is unknown, the mean
+/// of the known cells of the 3 × 3 around it stands in, and then the mean of
+/// the window's known cells. Unlike the descriptors it depends on where the
+/// window is, as K4 does.
+inline constexpr std::string_view kHeightAboveNominal = "height_above_nominal";
+
 /// Checks that a slip model may take `name` as an input: a terrain
-/// descriptor (descriptorNames()) or one of K1..K4, which SlipModelPlanner
-/// gives a model for every cell. InputError naming it and the valid names
+/// descriptor (descriptorNames()), one of K1..K4 or kHeightAboveNominal,
+/// which SlipModelPlanner gives a model for every cell. InputError naming it and the valid names
 /// otherwise. Training checks its inputs with this before collecting.
 void requireSlipModelInput(std::string_view name);
 
@@ -35,8 +44,8 @@ void requireSlipModelInput(std::string_view name);
 class SlipModelPlanner final : public FootholdPlanner {
  public:
   /// Validates `params` and resolves the model's inputs: each must be a
-  /// descriptor name (descriptorNames()) or K1..K4; InputError naming the
-  /// first that is neither. The model is shared, never copied per call.
+  /// descriptor name (descriptorNames()), K1..K4 or kHeightAboveNominal;
+  /// InputError naming the first that is none of them. The model is shared, never copied per call.
   SlipModelPlanner(std::shared_ptr<const SlipModel> model, const LearnedPlannerParams& params = {},
                    const TerrainDescriptorParams& descriptors = {});
 
@@ -48,8 +57,9 @@ class SlipModelPlanner final : public FootholdPlanner {
   [[nodiscard]] const SlipModel& model() const noexcept { return *model_; }
 
  private:
-  // Where input i of the model comes from: a descriptor column, or a
-  // coefficient of the feature window (source = -1 - k for K(k+1)).
+  // Where input i of the model comes from: a descriptor column, a
+  // coefficient of the feature window (source = -1 - k for K(k+1)), or the
+  // height above the nominal foothold (kHeightSource).
   std::vector<int> input_sources_;
   std::shared_ptr<const SlipModel> model_;
   LearnedPlannerParams params_;
@@ -60,6 +70,7 @@ class SlipModelPlanner final : public FootholdPlanner {
   DescriptorWorkspace descriptor_workspace_;
   DescriptorBlock descriptors_;
   std::vector<std::span<const double>> columns_;
+  std::vector<double> height_above_nominal_;
 };
 
 }  // namespace foothold
